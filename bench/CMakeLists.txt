@@ -1,0 +1,2 @@
+add_executable(urabench_bench bench_main.cpp heap_bench.cpp planner_bench.cpp)
+target_link_libraries(urabench_bench PRIVATE urabench::planners benchmark::benchmark urabench::warnings)

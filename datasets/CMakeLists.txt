@@ -1,0 +1,1 @@
+# Dataset loaders, the synthetic scene generator and the fixed start/goal problems come here.

@@ -1,0 +1,11 @@
+#pragma once
+// Each `urabench` subcommand registers itself on the CLI11 app; main() only wires them up.
+// A command reports a non-zero exit status through `exit_code` (errors that stop it are thrown
+// as core::InputError and printed by main).
+#include <CLI/CLI.hpp>
+
+namespace urabench::harness {
+
+void add_plan_command(CLI::App& app, int& exit_code);
+
+}  // namespace urabench::harness

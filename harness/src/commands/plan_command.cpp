@@ -1,0 +1,97 @@
+// `urabench plan`: one problem, one planner, one JSON object on stdout.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+
+#include "urabench/analysis/metrics.hpp"
+#include "urabench/analysis/overlay.hpp"
+#include "urabench/core/error.hpp"
+#include "urabench/harness/cli_parse.hpp"
+#include "urabench/harness/commands.hpp"
+#include "urabench/harness/planning_input.hpp"
+#include "urabench/planners/registry.hpp"
+
+namespace urabench::harness {
+namespace {
+
+struct PlanOptions {
+  std::string prob, gt, start, goal, planner, out;
+  int grid = 600;
+  std::uint64_t seed = 1;
+  std::vector<std::string> params;
+};
+
+nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
+
+void run_plan(const PlanOptions& o, int& exit_code) {
+  const PlanningMaps maps =
+      load_planning_maps(o.prob, o.gt.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.gt), o.grid);
+  const core::Cell start = parse_cell(o.start, "--start"), goal = parse_cell(o.goal, "--goal");
+  auto planner = planners::make_static_planner(o.planner, parse_key_values(o.params, "--param"));
+  planners::PlanningProblem problem{&maps.probability, start, goal, o.seed};
+  const planners::PlanResult r = planner->plan(problem);
+  const analysis::PathMetrics m = analysis::measure_path(
+      r.path, r.reached_goal, start, goal, maps.ground_truth ? &*maps.ground_truth : nullptr);
+
+  nlohmann::json out;
+  out["planner"] = planner->name();
+  out["parameters"] = planner->parameters();
+  out["grid"] = {maps.probability.width(), maps.probability.height()};
+  out["start"] = {start.x, start.y};
+  out["goal"] = {goal.x, goal.y};
+  out["seed"] = o.seed;
+  out["reached_goal"] = r.reached_goal;
+  if (!r.failure.empty()) out["failure"] = r.failure;
+  out["path_length"] = m.path_length;
+  out["normalized_length"] = optional_json(m.normalized_length);
+  if (maps.ground_truth) out["path_accuracy"] = optional_json(m.path_accuracy);
+  out["cost"] = r.reached_goal ? nlohmann::json(r.cost) : nlohmann::json();
+  out["expanded"] = r.stats.expanded;
+  out["generated"] = r.stats.generated;
+  if (r.stats.iterations > 0) {
+    out["iterations"] = r.stats.iterations;
+    out["tree_size"] = r.stats.tree_size;
+  }
+  out["seconds"] = r.stats.seconds;
+  out["workspace_bytes"] = r.stats.workspace_bytes;
+  if (!r.passes.empty()) {
+    auto& passes = out["passes"] = nlohmann::json::array();
+    for (const auto& p : r.passes) {
+      passes.push_back({{"epsilon", p.epsilon}, {"cost", p.cost}, {"expanded", p.expanded}, {"seconds", p.seconds}});
+    }
+  }
+  auto& path = out["path"] = nlohmann::json::array();
+  for (const core::Cell& c : r.path) path.push_back({c.x, c.y});
+  std::cout << out.dump() << "\n";
+
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    const auto file = std::filesystem::path(o.out) / fmt::format("{}_overlay.png", planner->name());
+    if (!cv::imwrite(file.string(), analysis::draw_path_overlay(maps.probability, r.path, start, goal))) {
+      throw core::InputError(fmt::format("{}: cannot write overlay", file.string()));
+    }
+  }
+  exit_code = 0;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan one start/goal problem with one planner; print JSON");
+  cmd->add_option("--prob", o->prob, "traversal-probability map (.png 8/16-bit, .tif float32, .npy)")->required();
+  cmd->add_option("--gt", o->gt, "ground-truth mask (white = traversable), for path accuracy");
+  cmd->add_option("--start", o->start, "start cell X,Y on the planning grid")->required();
+  cmd->add_option("--goal", o->goal, "goal cell X,Y on the planning grid")->required();
+  cmd->add_option("--planner", o->planner, "planner name (see `urabench planners`)")->default_val("urastar");
+  cmd->add_option("--grid", o->grid, "planning grid width in cells (height keeps the aspect ratio)")->default_val(600);
+  cmd->add_option("--seed", o->seed, "seed for sampling planners")->default_val(1);
+  cmd->add_option("--param", o->params, "planner parameter override key=value (repeatable)");
+  cmd->add_option("--out", o->out, "directory for a PNG overlay of the path");
+  cmd->callback([o, &exit_code] { run_plan(*o, exit_code); });
+}
+
+}  // namespace urabench::harness

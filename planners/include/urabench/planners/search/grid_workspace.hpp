@@ -1,0 +1,68 @@
+#pragma once
+// Per-cell search state reused across searches: g-values, parents and heap positions live in
+// flat arrays sized to the grid. A generation stamp marks which cells the current search has
+// touched, so starting a new search costs O(1) instead of clearing every array.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "urabench/core/cell.hpp"
+#include "urabench/planners/search/indexed_heap.hpp"
+
+namespace urabench::planners::search {
+
+inline constexpr std::int32_t kClosed = -2;  // heap position of an expanded state
+inline constexpr std::int32_t kNoParent = -1;
+
+struct GridWorkspace {
+  std::vector<double> g;
+  std::vector<std::int32_t> parent;
+  std::vector<std::int32_t> heap_pos;  // >= 0 queued, kNotQueued, or kClosed
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t generation = 0;
+
+  // Makes room for n cells and starts a new search.
+  void begin(std::size_t n) {
+    if (stamp.size() != n) {
+      g.assign(n, 0.0);
+      parent.assign(n, kNoParent);
+      heap_pos.assign(n, kNotQueued);
+      stamp.assign(n, 0);
+      generation = 0;
+    }
+    if (++generation == 0) {  // wrapped: invalidate everything once every 2^32 searches
+      std::fill(stamp.begin(), stamp.end(), 0);
+      generation = 1;
+    }
+  }
+  // Initialises cell i for this search if it has not been touched yet.
+  void touch(std::uint32_t i) {
+    if (stamp[i] != generation) {
+      stamp[i] = generation;
+      g[i] = std::numeric_limits<double>::infinity();
+      parent[i] = kNoParent;
+      heap_pos[i] = kNotQueued;
+    }
+  }
+  bool touched(std::uint32_t i) const { return stamp[i] == generation; }
+  double g_of(std::uint32_t i) const {
+    return touched(i) ? g[i] : std::numeric_limits<double>::infinity();
+  }
+  std::size_t bytes() const {
+    return g.capacity() * sizeof(double) + parent.capacity() * sizeof(std::int32_t) +
+           heap_pos.capacity() * sizeof(std::int32_t) + stamp.capacity() * sizeof(std::uint32_t);
+  }
+};
+
+// Key of the open list of A*-family searches: f, with ties going to the smaller h (the state
+// closer to the goal), which keeps expansions low on open terrain.
+struct FKey {
+  double f;
+  double h;
+  friend bool operator<(const FKey& a, const FKey& b) { return a.f < b.f || (a.f == b.f && a.h < b.h); }
+};
+
+// Walks parents from goal back to the start and returns the cells start..goal.
+std::vector<core::Cell> trace_path(const GridWorkspace& ws, std::uint32_t goal, int width);
+
+}  // namespace urabench::planners::search

@@ -1,0 +1,145 @@
+#pragma once
+// A binary min-heap of cell ids with a position index, so that a queued id can have its key
+// changed (either way) or be removed in O(log n). The position array is owned by the caller's
+// workspace, sized to the grid, and needs no clearing between searches: an id's slot is written
+// on push and read only while the id is queued.
+#include <cassert>
+#include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace urabench::planners::search {
+
+inline constexpr std::int32_t kNotQueued = -1;
+
+template <class Key, class Less = std::less<Key>>
+class IndexedHeap {
+ public:
+  struct Entry {
+    Key key;
+    std::uint32_t id;
+  };
+
+  // positions: one slot per id, shared with the caller; kNotQueued means "not in this heap".
+  explicit IndexedHeap(std::vector<std::int32_t>* positions = nullptr) : pos_(positions) {}
+  void bind(std::vector<std::int32_t>* positions) { pos_ = positions; }
+
+  bool empty() const noexcept { return heap_.empty(); }
+  std::size_t size() const noexcept { return heap_.size(); }
+  const Entry& top() const noexcept {
+    assert(!heap_.empty());
+    return heap_.front();
+  }
+  const Key& top_key() const noexcept { return top().key; }
+  bool contains(std::uint32_t id) const noexcept { return (*pos_)[id] >= 0; }
+  const Key& key_of(std::uint32_t id) const noexcept { return heap_[static_cast<std::size_t>((*pos_)[id])].key; }
+  std::size_t capacity_bytes() const noexcept { return heap_.capacity() * sizeof(Entry); }
+  void reserve(std::size_t n) { heap_.reserve(n); }
+  const std::vector<Entry>& entries() const noexcept { return heap_; }
+
+  void push(std::uint32_t id, const Key& key) {
+    assert((*pos_)[id] < 0);
+    heap_.push_back({key, id});
+    sift_up(heap_.size() - 1);
+  }
+
+  // Inserts id, or moves it to `key` when it is already queued.
+  void push_or_update(std::uint32_t id, const Key& key) {
+    const std::int32_t p = (*pos_)[id];
+    if (p < 0) {
+      push(id, key);
+      return;
+    }
+    const auto i = static_cast<std::size_t>(p);
+    const bool up = less_(key, heap_[i].key);
+    heap_[i].key = key;
+    if (up) sift_up(i);
+    else sift_down(i);
+  }
+
+  std::uint32_t pop() {
+    assert(!heap_.empty());
+    const std::uint32_t id = heap_.front().id;
+    (*pos_)[id] = kNotQueued;
+    const Entry last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_.front() = last;
+      sift_down(0);
+    }
+    return id;
+  }
+
+  void remove(std::uint32_t id) {
+    const std::int32_t p = (*pos_)[id];
+    if (p < 0) return;
+    const auto i = static_cast<std::size_t>(p);
+    (*pos_)[id] = kNotQueued;
+    const Entry last = heap_.back();
+    heap_.pop_back();
+    if (i == heap_.size()) return;
+    const bool up = less_(last.key, heap_[i].key);
+    heap_[i] = last;
+    if (up) sift_up(i);
+    else sift_down(i);
+  }
+
+  // Empties the heap, marking every queued id as not queued.
+  void clear() noexcept {
+    for (const Entry& e : heap_) (*pos_)[e.id] = kNotQueued;
+    heap_.clear();
+  }
+
+  // Recomputes every key with rekey(id) and restores heap order in O(n) (ARA*'s "update all priorities").
+  template <class Rekey>
+  void rebuild(Rekey&& rekey) {
+    for (Entry& e : heap_) e.key = rekey(e.id);
+    for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
+    for (std::size_t i = 0; i < heap_.size(); ++i) (*pos_)[heap_[i].id] = static_cast<std::int32_t>(i);
+  }
+
+  // Debug check of the heap property and the position index.
+  bool valid() const {
+    for (std::size_t i = 0; i < heap_.size(); ++i) {
+      if ((*pos_)[heap_[i].id] != static_cast<std::int32_t>(i)) return false;
+      if (i > 0 && less_(heap_[i].key, heap_[(i - 1) / 2].key)) return false;
+    }
+    return true;
+  }
+
+ private:
+  void place(std::size_t i, const Entry& e) {
+    heap_[i] = e;
+    (*pos_)[e.id] = static_cast<std::int32_t>(i);
+  }
+  void sift_up(std::size_t i) {
+    const Entry e = heap_[i];
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 2;
+      if (!less_(e.key, heap_[parent].key)) break;
+      place(i, heap_[parent]);
+      i = parent;
+    }
+    place(i, e);
+  }
+  void sift_down(std::size_t i) {
+    const Entry e = heap_[i];
+    const std::size_t n = heap_.size();
+    while (true) {
+      std::size_t child = 2 * i + 1;
+      if (child >= n) break;
+      if (child + 1 < n && less_(heap_[child + 1].key, heap_[child].key)) ++child;
+      if (!less_(heap_[child].key, e.key)) break;
+      place(i, heap_[child]);
+      i = child;
+    }
+    place(i, e);
+  }
+
+  std::vector<std::int32_t>* pos_;
+  std::vector<Entry> heap_;
+  [[no_unique_address]] Less less_{};
+};
+
+}  // namespace urabench::planners::search

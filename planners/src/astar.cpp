@@ -1,0 +1,62 @@
+#include "urabench/planners/astar.hpp"
+
+#include <chrono>
+
+#include "urabench/core/error.hpp"
+#include "urabench/planners/params.hpp"
+
+namespace urabench::planners {
+namespace {
+
+// Binary map: traversable iff M(s) >= threshold; entering a cell costs the step length.
+struct ThresholdCost {
+  const float* probability;
+  float threshold;
+  bool passable(std::uint32_t i) const { return probability[i] >= threshold; }
+  double cost(std::uint32_t, double step_length) const { return step_length; }
+};
+
+}  // namespace
+
+nlohmann::json AStarParams::to_json() const {
+  return {{"threshold", threshold},
+          {"heuristic", search::to_string(heuristic)},
+          {"weight", weight},
+          {"corner_cutting", corner_cutting}};
+}
+
+AStarParams AStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
+  AStarParams p = *this;
+  std::string heuristic_name = search::to_string(p.heuristic);
+  ParamReader reader(overrides, planner);
+  reader.read("threshold", p.threshold).read("heuristic", heuristic_name).read("weight", p.weight)
+      .read("corner_cutting", p.corner_cutting);
+  reader.finish();
+  try {
+    p.heuristic = search::parse_heuristic(heuristic_name);
+  } catch (const core::InputError& e) {
+    throw core::InputError(planner + ": " + e.what());
+  }
+  if (!(p.threshold >= 0.0f && p.threshold <= 1.0f)) throw core::InputError(planner + ": threshold must be in [0, 1]");
+  if (!(p.weight >= 1.0) || !std::isfinite(p.weight)) throw core::InputError(planner + ": weight must be >= 1");
+  return p;
+}
+
+AStar::AStar(std::string name, AStarParams params) : name_(std::move(name)), params_(params) {}
+
+PlanResult AStar::plan(const PlanningProblem& problem) {
+  validate_problem(problem);
+  const auto t0 = std::chrono::steady_clock::now();
+  const core::ProbabilityGrid& m = *problem.probability;
+  const ThresholdCost model{m.data(), params_.threshold};
+  const search::BestFirstOptions options{
+      params_.weight, params_.corner_cutting ? core::CornerCutting::allowed : core::CornerCutting::forbidden};
+  PlanResult result = search::with_heuristic(params_.heuristic, problem.goal, [&](const auto& h) {
+    return search::best_first_search(workspace_, open_, m.width(), m.height(), problem.start, problem.goal,
+                                     model, h, options);
+  });
+  result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace urabench::planners

@@ -1,0 +1,74 @@
+#include "urabench/planners/search/indexed_heap.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <set>
+
+namespace urabench::planners::search {
+namespace {
+
+// Random push / update / remove / pop sequences checked against a std::set of (key, id).
+TEST(IndexedHeap, RandomOperationsMatchOrderedSet) {
+  constexpr std::uint32_t kIds = 500;
+  std::vector<std::int32_t> pos(kIds, kNotQueued);
+  IndexedHeap<double> heap(&pos);
+  std::set<std::pair<double, std::uint32_t>> reference;
+  std::map<std::uint32_t, double> key;
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<std::uint32_t> id_dist(0, kIds - 1);
+  std::uniform_real_distribution<double> key_dist(0.0, 100.0);
+  for (int op = 0; op < 20000; ++op) {
+    const int kind = static_cast<int>(rng() % 4);
+    const std::uint32_t id = id_dist(rng);
+    if (kind <= 1) {  // push or update (both directions)
+      const double k = key_dist(rng);
+      if (key.count(id)) reference.erase({key[id], id});
+      heap.push_or_update(id, k);
+      key[id] = k;
+      reference.insert({k, id});
+    } else if (kind == 2) {
+      heap.remove(id);
+      if (key.count(id)) {
+        reference.erase({key[id], id});
+        key.erase(id);
+      }
+    } else if (!reference.empty()) {
+      ASSERT_DOUBLE_EQ(heap.top_key(), reference.begin()->first);
+      const std::uint32_t popped = heap.pop();
+      ASSERT_DOUBLE_EQ(key[popped], reference.begin()->first);
+      reference.erase({key[popped], popped});
+      key.erase(popped);
+      ASSERT_FALSE(heap.contains(popped));
+    }
+    ASSERT_EQ(heap.size(), reference.size());
+    if (op % 500 == 0) {
+      ASSERT_TRUE(heap.valid());
+    }
+  }
+  ASSERT_TRUE(heap.valid());
+}
+
+TEST(IndexedHeap, RebuildRestoresOrderAfterRekeying) {
+  std::vector<std::int32_t> pos(100, kNotQueued);
+  IndexedHeap<double> heap(&pos);
+  for (std::uint32_t i = 0; i < 100; ++i) heap.push(i, static_cast<double>(i));
+  heap.rebuild([](std::uint32_t id) { return 100.0 - id; });
+  ASSERT_TRUE(heap.valid());
+  for (std::uint32_t expected = 99; heap.size() > 0; --expected) EXPECT_EQ(heap.pop(), expected);
+}
+
+TEST(IndexedHeap, ClearResetsPositions) {
+  std::vector<std::int32_t> pos(10, kNotQueued);
+  IndexedHeap<double> heap(&pos);
+  heap.push(3, 1.0);
+  heap.push(7, 2.0);
+  heap.clear();
+  EXPECT_TRUE(heap.empty());
+  EXPECT_EQ(pos[3], kNotQueued);
+  EXPECT_EQ(pos[7], kNotQueued);
+}
+
+}  // namespace
+}  // namespace urabench::planners::search
