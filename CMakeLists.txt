@@ -26,6 +26,9 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
+if(URABENCH_WITH_OMPL)
+  find_package(ompl QUIET)  # optional: the ompl-rrtstar baseline
+endif()
 
 enable_testing()
 include(CTest)

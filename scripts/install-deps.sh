@@ -10,7 +10,7 @@ packages=(
 )
 # Optional extras, on by default: LibTorch for segmentation, OMPL for the RRT* baseline.
 if [ "${URABENCH_WITH_TORCH:-ON}" != "OFF" ]; then packages+=(libtorch-dev); fi
-if [ "${URABENCH_WITH_OMPL:-ON}" != "OFF" ]; then packages+=(libompl-dev); fi
+if [ "${URABENCH_WITH_OMPL:-ON}" != "OFF" ]; then packages+=(libompl-dev libboost-serialization-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -13,6 +13,20 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "urabench 0.1.0");
   int exit_code = 0;
   urabench::harness::add_plan_command(app, exit_code);
+  urabench::harness::add_run_command(app, exit_code);
+  urabench::harness::add_synth_command(app, exit_code);
+  urabench::harness::add_problems_command(app, exit_code);
+#ifdef URABENCH_HAVE_TORCH
+  urabench::harness::add_segment_command(app, exit_code);
+#else
+  app.add_subcommand("segment", "Segmentation (unavailable: this build has no LibTorch)")
+      ->prefix_command()
+      ->callback([&exit_code] {
+        fmt::print(stderr, "urabench: this build has no segmentation (reconfigure with -DURABENCH_WITH_TORCH=ON "
+                           "and LibTorch installed)\n");
+        exit_code = 2;
+      });
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

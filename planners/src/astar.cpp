@@ -50,7 +50,8 @@ PlanResult AStar::plan(const PlanningProblem& problem) {
   const core::ProbabilityGrid& m = *problem.probability;
   const ThresholdCost model{m.data(), params_.threshold};
   const search::BestFirstOptions options{
-      params_.weight, params_.corner_cutting ? core::CornerCutting::allowed : core::CornerCutting::forbidden};
+      params_.weight, params_.corner_cutting ? core::CornerCutting::allowed : core::CornerCutting::forbidden,
+      params_.heuristic != search::HeuristicKind::authors};
   PlanResult result = search::with_heuristic(params_.heuristic, problem.goal, [&](const auto& h) {
     return search::best_first_search(workspace_, open_, m.width(), m.height(), problem.start, problem.goal,
                                      model, h, options);

@@ -6,6 +6,11 @@
 
 #include "urabench/core/error.hpp"
 #include "urabench/planners/astar.hpp"
+#include "urabench/planners/rrtstar.hpp"
+#include "urabench/planners/urastar.hpp"
+#ifdef URABENCH_HAVE_OMPL
+#include "urabench/planners/ompl_rrtstar.hpp"
+#endif
 
 namespace urabench::planners {
 namespace {
@@ -34,6 +39,16 @@ const std::vector<Entry>& entries() {
        }},
       {"wastar", "weighted A* (weight 2) on the map thresholded at 0.5",
        [](const nlohmann::json& o) { return make_astar("wastar", AStarParams{.weight = 2.0}, o); }},
+      {"urastar", "URA* (the paper): anytime ARA* on the continuous map, eps 6.2 -> 1",
+       [](const nlohmann::json& o) { return std::make_unique<UraStar>("urastar", UraStarParams{}.with(o, "urastar")); }},
+      {"rrtstar", "RRT* on the map thresholded at 0.5 (step 5, radius 50, 10000 iterations)",
+       [](const nlohmann::json& o) { return std::make_unique<RrtStar>("rrtstar", RrtStarParams{}.with(o, "rrtstar")); }},
+#ifdef URABENCH_HAVE_OMPL
+      {"ompl-rrtstar", "OMPL's RRTstar on the map thresholded at 0.5 (baseline for rrtstar)",
+       [](const nlohmann::json& o) {
+         return std::make_unique<OmplRrtStar>("ompl-rrtstar", OmplRrtStarParams{}.with(o, "ompl-rrtstar"));
+       }},
+#endif
   };
   return table;
 }

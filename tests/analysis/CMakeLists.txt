@@ -1,3 +1,3 @@
 urabench_test(test_analysis
-  SOURCES metrics_test.cpp
+  SOURCES metrics_test.cpp tables_test.cpp
   DEPS urabench::analysis)

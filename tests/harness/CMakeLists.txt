@@ -3,3 +3,15 @@ urabench_test(test_cli
   DEPS urabench::core urabench::planners)
 add_dependencies(test_cli urabench)
 target_compile_definitions(test_cli PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
+
+urabench_test(test_run
+  SOURCES run_test.cpp
+  DEPS urabench::analysis urabench::datasets)
+add_dependencies(test_run urabench)
+target_compile_definitions(test_run PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
+
+urabench_test(test_datasets_cli
+  SOURCES datasets_cli_test.cpp
+  DEPS urabench::datasets urabench::core)
+add_dependencies(test_datasets_cli urabench)
+target_compile_definitions(test_datasets_cli PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")

@@ -26,5 +26,7 @@ struct Problem {
 // points outside the grid, and duplicate (dataset, split, image, problem) keys.
 std::vector<Problem> read_problems_csv(const std::filesystem::path& path);
 void write_problems_csv(const std::filesystem::path& path, const std::vector<Problem>& problems);
+// The file's text, header included; `what` names the destination in errors (names with commas).
+std::string problems_csv_text(const std::vector<Problem>& problems, const std::string& what = "problems");
 
 }  // namespace urabench::datasets

@@ -7,5 +7,9 @@
 namespace urabench::harness {
 
 void add_plan_command(CLI::App& app, int& exit_code);
+void add_run_command(CLI::App& app, int& exit_code);  // run and tables
+void add_synth_command(CLI::App& app, int& exit_code);
+void add_problems_command(CLI::App& app, int& exit_code);  // problems generate|import|keypoints
+void add_segment_command(CLI::App& app, int& exit_code);  // only in builds with LibTorch
 
 }  // namespace urabench::harness

@@ -48,6 +48,7 @@ struct PlanResult {
   std::string failure;  // why no path was returned, empty on success
   SearchStats stats;
   std::vector<AnytimePass> passes;  // anytime planners only
+  std::vector<Cell> first_path;     // anytime planners: the path of the first pass
 };
 
 class StaticPlanner {

@@ -6,6 +6,7 @@
 // loop is specialised per heuristic.
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "urabench/core/neighbourhood.hpp"
 #include "urabench/planners/planner.hpp"
@@ -14,14 +15,30 @@
 
 namespace urabench::planners::search {
 
+// Open-list key of the A* core: f, ties to the smaller h. h is stored as float so that a heap entry
+// (key + id) is 16 bytes: ties only need to be broken consistently, not exactly.
+struct AStarKey {
+  double f;
+  float h;
+  // Non-short-circuit operators so the comparison compiles to flag arithmetic, not branches.
+  friend bool operator<(const AStarKey& a, const AStarKey& b) { return (a.f < b.f) | ((a.f == b.f) & (a.h < b.h)); }
+};
+
 struct BestFirstOptions {
   double weight = 1.0;
   core::CornerCutting corners = core::CornerCutting::allowed;
+  // The heuristic is consistent (octile, euclidean, zero). With weight 1 this enables immediate
+  // expansion: a successor whose f does not exceed the f being expanded is already a minimum of the
+  // open list, so it is expanded next from a small LIFO instead of going through the heap (the
+  // same set of states, in another order among equal f; Sun et al. 2009 call it "fast expansion").
+  bool consistent_heuristic = true;
 };
 
+inline constexpr std::int32_t kInLifo = -3;  // heap position of a state waiting in the LIFO
+
 // CostModel: bool passable(std::uint32_t cell) const; double cost(std::uint32_t to, double step_length) const.
-template <class CostModel, class Heuristic>
-PlanResult best_first_search(GridWorkspace& ws, IndexedHeap<FKey>& open, int width, int height,
+template <class CostModel, class Heuristic, class OpenList>
+PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int height,
                              core::Cell start, core::Cell goal, const CostModel& model,
                              const Heuristic& h, const BestFirstOptions& options) {
   PlanResult result;
@@ -38,37 +55,64 @@ PlanResult best_first_search(GridWorkspace& ws, IndexedHeap<FKey>& open, int wid
   ws.touch(start_i);
   ws.g[start_i] = 0.0;
   const double h0 = h(start.x, start.y);
-  open.push(start_i, {options.weight * h0, h0});
+  open.push(start_i, {options.weight * h0, static_cast<float>(h0)});
   ++result.stats.generated;
 
   const auto passable_xy = [&](int x, int y) { return model.passable(static_cast<std::uint32_t>(y * width + x)); };
-  while (!open.empty()) {
-    const std::uint32_t s = open.pop();
+  const bool fast_expansion = options.consistent_heuristic && options.weight == 1.0;
+  std::vector<std::uint32_t>& lifo = ws.lifo;
+  lifo.clear();
+  double f_current = 0.0;
+  while (true) {
+    std::uint32_t s;
+    if (!lifo.empty()) {
+      s = lifo.back();
+      lifo.pop_back();
+    } else if (!open.empty()) {
+      f_current = open.top_key().f;
+      s = open.pop();
+    } else {
+      break;
+    }
     ws.heap_pos[s] = kClosed;
     ++result.stats.expanded;
     if (s == goal_i) break;
     const int sx = static_cast<int>(s % static_cast<std::uint32_t>(width));
     const int sy = static_cast<int>(s / static_cast<std::uint32_t>(width));
     const double gs = ws.g[s];
+    const auto relax = [&](std::uint32_t t, int nx, int ny, double step_length) {
+      ws.touch(t);
+      const std::int32_t pos = ws.heap_pos[t];
+      if (pos == kClosed) return;
+      const double gt = gs + model.cost(t, step_length);
+      if (gt < ws.g[t]) {
+        ws.g[t] = gt;
+        ws.parent[t] = static_cast<std::int32_t>(s);
+        ++result.stats.generated;
+        if (pos == kInLifo) return;  // already due for expansion; it will use the new g
+        const double ht = h(nx, ny);
+        const double ft = gt + options.weight * ht;
+        if (fast_expansion && ft <= f_current) {
+          if (pos >= 0) open.remove(t);
+          ws.heap_pos[t] = kInLifo;
+          lifo.push_back(t);
+        } else {
+          open.push_or_update(t, {ft, static_cast<float>(ht)});
+        }
+      }
+    };
+    const bool interior = sx > 0 && sy > 0 && sx < width - 1 && sy < height - 1;
     for (const core::Step& step : core::kEightNeighbours) {
       const int nx = sx + step.dx, ny = sy + step.dy;
-      if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
-      const auto t = static_cast<std::uint32_t>(ny * width + nx);
+      // Interior cells (almost all of them) have all eight neighbours in bounds.
+      if (!interior && (nx < 0 || ny < 0 || nx >= width || ny >= height)) continue;
+      const auto t = static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * width + step.dx);
       if (!model.passable(t)) continue;
       if (step.diagonal() && options.corners == core::CornerCutting::forbidden &&
           (!passable_xy(nx, sy) || !passable_xy(sx, ny))) {
         continue;
       }
-      ws.touch(t);
-      if (ws.heap_pos[t] == kClosed) continue;
-      const double gt = gs + model.cost(t, step.length);
-      if (gt < ws.g[t]) {
-        ws.g[t] = gt;
-        ws.parent[t] = static_cast<std::int32_t>(s);
-        const double ht = h(nx, ny);
-        open.push_or_update(t, {gt + options.weight * ht, ht});
-        ++result.stats.generated;
-      }
+      relax(t, nx, ny, step.length);
     }
   }
   if (ws.touched(goal_i) && ws.heap_pos[goal_i] == kClosed) {
@@ -78,7 +122,7 @@ PlanResult best_first_search(GridWorkspace& ws, IndexedHeap<FKey>& open, int wid
   } else {
     result.failure = "no path in the planner's map";
   }
-  result.stats.workspace_bytes = ws.bytes() + open.capacity_bytes();
+  result.stats.workspace_bytes = ws.bytes() + open.capacity_bytes() + lifo.capacity() * sizeof(std::uint32_t);
   return result;
 }
 

@@ -20,6 +20,7 @@ struct GridWorkspace {
   std::vector<std::int32_t> heap_pos;  // >= 0 queued, kNotQueued, or kClosed
   std::vector<std::uint32_t> stamp;
   std::uint32_t generation = 0;
+  std::vector<std::uint32_t> lifo;  // scratch stack of the A* core's immediate expansion
 
   // Makes room for n cells and starts a new search.
   void begin(std::size_t n) {

@@ -1,5 +1,5 @@
 #pragma once
-// A binary min-heap of cell ids with a position index, so that a queued id can have its key
+// A d-ary (binary by default) min-heap of cell ids with a position index, so that a queued id can have its key
 // changed (either way) or be removed in O(log n). The position array is owned by the caller's
 // workspace, sized to the grid, and needs no clearing between searches: an id's slot is written
 // on push and read only while the id is queued.
@@ -13,8 +13,10 @@ namespace urabench::planners::search {
 
 inline constexpr std::int32_t kNotQueued = -1;
 
-template <class Key, class Less = std::less<Key>>
+template <class Key, class Less = std::less<Key>, unsigned Arity = 2>
 class IndexedHeap {
+  static_assert(Arity >= 2);
+
  public:
   struct Entry {
     Key key;
@@ -103,7 +105,7 @@ class IndexedHeap {
   bool valid() const {
     for (std::size_t i = 0; i < heap_.size(); ++i) {
       if ((*pos_)[heap_[i].id] != static_cast<std::int32_t>(i)) return false;
-      if (i > 0 && less_(heap_[i].key, heap_[(i - 1) / 2].key)) return false;
+      if (i > 0 && less_(heap_[i].key, heap_[(i - 1) / Arity].key)) return false;
     }
     return true;
   }
@@ -116,7 +118,7 @@ class IndexedHeap {
   void sift_up(std::size_t i) {
     const Entry e = heap_[i];
     while (i > 0) {
-      const std::size_t parent = (i - 1) / 2;
+      const std::size_t parent = (i - 1) / Arity;
       if (!less_(e.key, heap_[parent].key)) break;
       place(i, heap_[parent]);
       i = parent;
@@ -127,9 +129,12 @@ class IndexedHeap {
     const Entry e = heap_[i];
     const std::size_t n = heap_.size();
     while (true) {
-      std::size_t child = 2 * i + 1;
-      if (child >= n) break;
-      if (child + 1 < n && less_(heap_[child + 1].key, heap_[child].key)) ++child;
+      const std::size_t first = Arity * i + 1;
+      if (first >= n) break;
+      // Smallest child, chosen without data-dependent branches (they mispredict half the time).
+      std::size_t child = first;
+      const std::size_t last = first + Arity < n ? first + Arity : n;
+      for (std::size_t c = first + 1; c < last; ++c) child = less_(heap_[c].key, heap_[child].key) ? c : child;
       if (!less_(heap_[child].key, e.key)) break;
       place(i, heap_[child]);
       i = child;

@@ -1,0 +1,51 @@
+#pragma once
+// One result row per (dataset, split, image, problem, planner): what the harness appends as each
+// case finishes, and the only input of the tables.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace urabench::analysis {
+
+struct Record {
+  // Key
+  std::string dataset, split, image;
+  int problem = 0;
+  std::string planner;  // the planner's label in the experiment (usually its registry name)
+  // Inputs
+  std::string kind = "static";  // "static" or "dynamic"
+  std::string params_hash;
+  std::string source;  // which probability source produced the map
+  int start_x = 0, start_y = 0, goal_x = 0, goal_y = 0;
+  int grid_width = 0, grid_height = 0;
+  // Outcome
+  bool reached_goal = false;
+  std::string failure;  // why the planner found no path (a result, not an error)
+  std::string error;    // the case could not run (bad input): message; the other fields are empty
+  std::optional<double> path_length, normalized_length, path_accuracy, cost;
+  std::uint64_t expanded = 0, generated = 0;
+  double seconds = 0.0;
+  // Sampling planners
+  std::uint64_t iterations = 0, tree_size = 0;
+  // Replanners
+  std::uint64_t steps = 0, replans = 0, resets = 0;
+  double initial_seconds = 0.0, replan_seconds = 0.0, worst_replan_seconds = 0.0;
+
+  std::string key() const;  // "dataset/split/image/problem/planner"
+};
+
+nlohmann::json to_json(const Record& r);
+Record record_from_json(const nlohmann::json& j);  // throws core::InputError on a malformed row
+
+// CSV with a fixed column order (the same names as the JSON keys).
+std::string csv_header();
+std::string to_csv_row(const Record& r);
+
+// Reads a records.jsonl file. A last line cut short by a crash is ignored (reported through
+// `truncated_tail`), any other malformed line is an error naming the line.
+std::vector<Record> read_records_jsonl(const std::string& path, bool* truncated_tail = nullptr);
+
+}  // namespace urabench::analysis

@@ -1,0 +1,211 @@
+// The seeded perception-error model behind the `simulated` probability source (see the header).
+#include "urabench/datasets/simulated_source.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "json_config.hpp"
+#include "random.hpp"
+
+namespace urabench::datasets {
+namespace {
+
+using detail::SplitMix64;
+
+struct Confusion {
+  double tp = 0, fn = 0, fp = 0, tn = 0;
+};
+
+double ratio_or_one(double num, double den) { return den > 0.0 ? num / den : 1.0; }
+
+double mean_iou(const Confusion& c) {
+  return 0.5 * (ratio_or_one(c.tp, c.tp + c.fn + c.fp) + ratio_or_one(c.tn, c.tn + c.fn + c.fp));
+}
+
+// Calls visit(index) for the cells of a disc of radius r around c, row by row; stops when visit
+// returns false.
+template <class Visit>
+bool for_disc(const core::BinaryGrid& g, core::Cell c, double r, Visit&& visit) {
+  const int R = static_cast<int>(std::ceil(r));
+  for (int dy = -R; dy <= R; ++dy) {
+    for (int dx = -R; dx <= R; ++dx) {
+      const core::Cell n{c.x + dx, c.y + dy};
+      if (dx * dx + dy * dy > r * r || !g.contains(n)) continue;
+      if (!visit(g.index(n))) return false;
+    }
+  }
+  return true;
+}
+
+// Moves `target` cells of class `from_truth` to the other predicted class, in random discs
+// centred on cells of that class (missed road segments, or false-positive blobs).
+void flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, const std::vector<std::size_t>& centres,
+                std::size_t target, double radius, std::uint8_t from_truth, SplitMix64& rng) {
+  if (centres.empty()) return;
+  const std::uint8_t correct = from_truth;  // a cell still predicted as its true class
+  std::size_t flipped = 0;
+  for (int stall = 0; flipped < target && stall < 100000;) {
+    const std::size_t centre = centres[rng.below(centres.size())];
+    if (pred[centre] != correct) {
+      ++stall;
+      continue;
+    }
+    for_disc(truth, truth.cell(centre), radius * rng.uniform(0.5, 1.5), [&](std::size_t i) {
+      if (truth.at(i) == from_truth && pred[i] == correct) {
+        pred[i] = static_cast<std::uint8_t>(1 - correct);
+        ++flipped;
+      }
+      return flipped < target;
+    });
+  }
+}
+
+// The false-positive count at which the mean IoU falls to the target (it falls monotonically).
+std::size_t false_positives_for(double target, double tp, double fn, double background) {
+  const auto iou_at = [&](double fp) { return mean_iou({tp, fn, fp, background - fp}); };
+  if (iou_at(0.0) <= target) return 0;
+  auto lo = std::size_t{0}, hi = static_cast<std::size_t>(background);
+  if (iou_at(static_cast<double>(hi)) >= target) return hi;
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    (iou_at(static_cast<double>(mid)) > target ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+// Probability from the predicted classes: 0.5 +- confidence, ramping over `blur` cells from each
+// predicted edge, plus the noise field.
+core::ProbabilityGrid soften(const std::vector<std::uint8_t>& pred, int w, int h, const PerceptionErrorModel& m,
+                             const cv::Mat& noise) {
+  cv::Mat inside(h, w, CV_8U), outside(h, w, CV_8U);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool p = pred[static_cast<std::size_t>(y) * w + x] != 0;
+      inside.at<std::uint8_t>(y, x) = p ? 255 : 0;
+      outside.at<std::uint8_t>(y, x) = p ? 0 : 255;
+    }
+  }
+  cv::Mat d_in, d_out;
+  cv::distanceTransform(inside, d_in, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::distanceTransform(outside, d_out, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  core::ProbabilityGrid out(w, h);
+  const double blur = std::max(1.0, m.boundary_blur);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool p = inside.at<std::uint8_t>(y, x) != 0;
+      const double d = p ? d_in.at<float>(y, x) : d_out.at<float>(y, x);
+      const double signed_conf = (p ? 1.0 : -1.0) * m.confidence * std::min(1.0, d / blur);
+      const double v = 0.5 + signed_conf + noise.at<float>(y, x);
+      out[{x, y}] = static_cast<float>(std::clamp(v, 0.0, 1.0));
+    }
+  }
+  return out;
+}
+
+cv::Mat noise_field(int w, int h, const PerceptionErrorModel& m, SplitMix64& rng) {
+  cv::Mat n(h, w, CV_32F);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) n.at<float>(y, x) = static_cast<float>(rng.normal());
+  }
+  if (m.noise <= 0.0) return cv::Mat(h, w, CV_32F, cv::Scalar(0.0));
+  if (m.noise_scale >= 0.5) cv::GaussianBlur(n, n, cv::Size(0, 0), m.noise_scale, m.noise_scale, cv::BORDER_REFLECT);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(n, mean, sd);
+  n = (n - mean[0]) * (m.noise / std::max(1e-12, sd[0]));
+  return n;
+}
+
+}  // namespace
+
+PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
+  const std::string what = "probability source 'simulated'";
+  detail::require_known_keys(config, {"recall", "iou", "miss_radius", "false_radius", "boundary_blur", "confidence",
+                                      "noise", "noise_scale", "calibration_passes"},
+                             what);
+  PerceptionErrorModel m;
+  detail::read_number(config, "recall", m.recall, what);
+  detail::read_number(config, "iou", m.iou, what);
+  detail::read_number(config, "miss_radius", m.miss_radius, what);
+  detail::read_number(config, "false_radius", m.false_radius, what);
+  detail::read_number(config, "boundary_blur", m.boundary_blur, what);
+  detail::read_number(config, "confidence", m.confidence, what);
+  detail::read_number(config, "noise", m.noise, what);
+  detail::read_number(config, "noise_scale", m.noise_scale, what);
+  detail::read_int(config, "calibration_passes", m.calibration_passes, what);
+  const auto require = [&](bool ok, const char* key, const char* range) {
+    if (!ok) throw core::InputError(fmt::format("{}: '{}' must be {}", what, key, range));
+  };
+  require(m.recall >= 0.0 && m.recall <= 1.0, "recall", "in [0, 1]");
+  require(m.iou >= 0.0 && m.iou <= 1.0, "iou", "in [0, 1]");
+  require(m.miss_radius > 0.0 && m.miss_radius <= 1000.0, "miss_radius", "in (0, 1000] cells");
+  require(m.false_radius > 0.0 && m.false_radius <= 1000.0, "false_radius", "in (0, 1000] cells");
+  require(m.boundary_blur >= 0.0 && m.boundary_blur <= 1000.0, "boundary_blur", "in [0, 1000] cells");
+  require(m.confidence > 0.0 && m.confidence <= 0.5, "confidence", "in (0, 0.5]");
+  require(m.noise >= 0.0 && m.noise <= 1.0, "noise", "in [0, 1]");
+  require(m.noise_scale >= 0.0 && m.noise_scale <= 1000.0, "noise_scale", "in [0, 1000] cells");
+  require(m.calibration_passes >= 0 && m.calibration_passes <= 20, "calibration_passes", "in 0..20");
+  return m;
+}
+
+nlohmann::json to_json(const PerceptionErrorModel& m) {
+  return {{"recall", m.recall},         {"iou", m.iou},
+          {"miss_radius", m.miss_radius}, {"false_radius", m.false_radius},
+          {"boundary_blur", m.boundary_blur}, {"confidence", m.confidence},
+          {"noise", m.noise},           {"noise_scale", m.noise_scale},
+          {"calibration_passes", m.calibration_passes}};
+}
+
+SegmentationScore score_prediction(const core::ProbabilityGrid& probability, const core::BinaryGrid& truth,
+                                   float threshold) {
+  if (probability.width() != truth.width() || probability.height() != truth.height()) {
+    throw core::InputError(fmt::format("score: probability {}x{} against ground truth {}x{}", probability.width(),
+                                       probability.height(), truth.width(), truth.height()));
+  }
+  Confusion c;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const bool p = probability.at(i) >= threshold, t = truth.at(i) != 0;
+    (p ? (t ? c.tp : c.fp) : (t ? c.fn : c.tn)) += 1.0;
+  }
+  SegmentationScore s;
+  s.recall = ratio_or_one(c.tp, c.tp + c.fn);
+  s.iou_traversable = ratio_or_one(c.tp, c.tp + c.fn + c.fp);
+  s.iou_background = ratio_or_one(c.tn, c.tn + c.fn + c.fp);
+  s.mean_iou = 0.5 * (s.iou_traversable + s.iou_background);
+  return s;
+}
+
+core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const PerceptionErrorModel& model,
+                                          std::uint64_t seed) {
+  const int w = truth.width(), h = truth.height();
+  std::vector<std::size_t> traversable, background;
+  for (std::size_t i = 0; i < truth.size(); ++i) (truth.at(i) ? traversable : background).push_back(i);
+  const double positives = static_cast<double>(traversable.size());
+
+  SplitMix64 noise_rng(detail::mix_seed(seed, 3));
+  const cv::Mat noise = noise_field(w, h, model, noise_rng);
+  double recall = model.recall, iou = model.iou;
+  core::ProbabilityGrid out;
+  for (int pass = 0; pass <= model.calibration_passes; ++pass) {
+    // The same streams every pass: a pass differs from the last only by its amounts.
+    SplitMix64 miss_rng(detail::mix_seed(seed, 1)), false_rng(detail::mix_seed(seed, 2));
+    std::vector<std::uint8_t> pred(truth.values().begin(), truth.values().end());
+    const auto missed = static_cast<std::size_t>(std::lround((1.0 - recall) * positives));
+    flip_discs(pred, truth, traversable, missed, model.miss_radius, 1, miss_rng);
+    if (!traversable.empty()) {
+      const double tp = positives - static_cast<double>(missed);
+      const std::size_t fp = false_positives_for(iou, tp, static_cast<double>(missed), static_cast<double>(background.size()));
+      flip_discs(pred, truth, background, fp, model.false_radius, 0, false_rng);
+    }
+    out = soften(pred, w, h, model, noise);
+    if (pass == model.calibration_passes || traversable.empty()) break;
+    const SegmentationScore s = score_prediction(out, truth);
+    recall = std::clamp(recall + (model.recall - s.recall), 0.0, 1.0);
+    iou = std::clamp(iou + (model.iou - s.mean_iou), 0.0, 1.0);
+  }
+  return out;
+}
+
+}  // namespace urabench::datasets

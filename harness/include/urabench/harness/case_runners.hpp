@@ -1,0 +1,76 @@
+#pragma once
+// Running one case (one problem, one planner) into one record. Static planners and replanners
+// share the record; each kind has its own runner.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "urabench/analysis/record.hpp"
+#include "urabench/datasets/probability_source.hpp"
+#include "urabench/datasets/problems.hpp"
+#include "urabench/harness/experiment.hpp"
+#include "urabench/planners/planner.hpp"
+
+namespace urabench::replanning {
+class Replanner;
+}
+
+namespace urabench::harness {
+
+enum class PlannerKind { static_planner, replanner };
+
+// What a planner in the experiment is, checked once before the run.
+struct PlannerBlueprint {
+  PlannerKind kind;
+  std::string name, label;
+  nlohmann::json params;  // overrides as written in the experiment
+  std::string params_hash;  // of the parameters in effect
+};
+std::vector<PlannerBlueprint> make_blueprints(const Experiment& e);
+
+// One thread's planner instances (their workspaces are reused from case to case).
+class PlannerSet {
+ public:
+  explicit PlannerSet(const std::vector<PlannerBlueprint>& blueprints);
+  PlannerSet(PlannerSet&&) noexcept;
+  ~PlannerSet();
+  planners::StaticPlanner& static_planner(std::size_t i);
+  replanning::Replanner& replanner(std::size_t i);
+
+ private:
+  const std::vector<PlannerBlueprint>* blueprints_;
+  std::vector<std::unique_ptr<planners::StaticPlanner>> static_;
+  std::vector<std::unique_ptr<replanning::Replanner>> dynamic_;
+};
+
+struct CaseContext {
+  const Experiment& experiment;
+  const datasets::Problem& problem;
+  const datasets::SceneMaps* maps;  // null when loading failed
+  const std::string& load_error;
+  const PlannerBlueprint& blueprint;
+  std::uint64_t seed;
+};
+
+struct CaseOutcome {
+  analysis::Record record;
+  std::vector<core::Cell> path;  // planned (static) or traversed (replanners)
+};
+
+// The replanner half lives in replanner_cases.cpp, next to the replanning library.
+void append_replanner_blueprints(const Experiment& e, std::vector<PlannerBlueprint>& out);
+CaseOutcome run_replanner_case(PlannerSet& planners, std::size_t planner_index, const CaseContext& context);
+
+// Shared pieces of the case runners.
+std::string hash_hex(const std::string& s);
+analysis::Record base_record(const CaseContext& c);
+void check_maps(const CaseContext& c);  // throws core::InputError when the maps are missing or mismatched
+void fill_metrics(analysis::Record& r, const std::vector<core::Cell>& path, bool reached, const CaseContext& c);
+
+// Never throws: a case that cannot run becomes a record with `error` set.
+CaseOutcome run_case(PlannerSet& planners, std::size_t planner_index, const CaseContext& context);
+
+}  // namespace urabench::harness

@@ -1,0 +1,105 @@
+#include "urabench/harness/case_runners.hpp"
+
+#include <fmt/format.h>
+
+#include "urabench/analysis/metrics.hpp"
+#include "urabench/core/error.hpp"
+#include "urabench/planners/registry.hpp"
+
+namespace urabench::harness {
+
+std::string hash_hex(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
+
+analysis::Record base_record(const CaseContext& c) {
+  analysis::Record r;
+  const auto& p = c.problem;
+  r.dataset = p.dataset;
+  r.split = p.split;
+  r.image = p.image;
+  r.problem = p.id;
+  r.planner = c.blueprint.label;
+  r.kind = c.blueprint.kind == PlannerKind::static_planner ? "static" : "dynamic";
+  r.params_hash = c.blueprint.params_hash;
+  r.source = c.maps ? c.maps->source : "";
+  r.start_x = p.start.x;
+  r.start_y = p.start.y;
+  r.goal_x = p.goal.x;
+  r.goal_y = p.goal.y;
+  r.grid_width = p.grid_width;
+  r.grid_height = p.grid_height;
+  return r;
+}
+
+void check_maps(const CaseContext& c) {
+  if (!c.maps) throw core::InputError(c.load_error.empty() ? "maps could not be loaded" : c.load_error);
+  const auto& m = c.maps->probability;
+  if (m.width() != c.problem.grid_width || m.height() != c.problem.grid_height) {
+    throw core::InputError(fmt::format("problem {} of {} is defined on a {}x{} grid but the maps are {}x{}", c.problem.id,
+                                       c.problem.image, c.problem.grid_width, c.problem.grid_height, m.width(), m.height()));
+  }
+}
+
+void fill_metrics(analysis::Record& r, const std::vector<core::Cell>& path, bool reached, const CaseContext& c) {
+  const auto m = analysis::measure_path(path, reached, c.problem.start, c.problem.goal, &c.maps->ground_truth);
+  r.reached_goal = reached;
+  r.path_length = m.path_length;
+  r.normalized_length = m.normalized_length;
+  r.path_accuracy = m.path_accuracy;
+}
+
+namespace {
+
+CaseOutcome run_static(planners::StaticPlanner& planner, const CaseContext& c) {
+  CaseOutcome out{base_record(c), {}};
+  check_maps(c);
+  const planners::PlanningProblem problem{&c.maps->probability, c.problem.start, c.problem.goal, c.seed};
+  planners::PlanResult res = planner.plan(problem);
+  fill_metrics(out.record, res.path, res.reached_goal, c);
+  out.record.failure = res.failure;
+  if (res.reached_goal) out.record.cost = res.cost;
+  out.record.expanded = res.stats.expanded;
+  out.record.generated = res.stats.generated;
+  out.record.iterations = res.stats.iterations;
+  out.record.tree_size = res.stats.tree_size;
+  out.record.seconds = res.stats.seconds;
+  out.path = std::move(res.path);
+  return out;
+}
+
+}  // namespace
+
+std::vector<PlannerBlueprint> make_blueprints(const Experiment& e) {
+  std::vector<PlannerBlueprint> out;
+  for (const PlannerSpec& s : e.planners) {
+    const auto planner = planners::make_static_planner(s.name, s.params);
+    out.push_back({PlannerKind::static_planner, s.name, s.label, s.params,
+                   hash_hex(s.name + planner->parameters().dump())});
+  }
+  append_replanner_blueprints(e, out);
+  return out;
+}
+
+planners::StaticPlanner& PlannerSet::static_planner(std::size_t i) {
+  if (!static_[i]) {
+    const auto& b = (*blueprints_)[i];
+    static_[i] = planners::make_static_planner(b.name, b.params);
+  }
+  return *static_[i];
+}
+
+CaseOutcome run_case(PlannerSet& planners, std::size_t planner_index, const CaseContext& c) {
+  try {
+    if (c.blueprint.kind == PlannerKind::static_planner) return run_static(planners.static_planner(planner_index), c);
+    return run_replanner_case(planners, planner_index, c);
+  } catch (const std::exception& ex) {
+    CaseOutcome out{base_record(c), {}};
+    out.record.error = ex.what();
+    return out;
+  }
+}
+
+}  // namespace urabench::harness

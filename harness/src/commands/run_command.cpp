@@ -1,0 +1,72 @@
+// `urabench run`: an experiment end to end (records, manifest, tables); `urabench tables`: the tables
+// again from the records of any finished (or interrupted) run.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "urabench/analysis/record.hpp"
+#include "urabench/analysis/tables.hpp"
+#include "urabench/core/error.hpp"
+#include "urabench/harness/commands.hpp"
+#include "urabench/harness/experiment.hpp"
+#include "urabench/harness/runner.hpp"
+
+namespace urabench::harness {
+namespace {
+
+struct RunCli {
+  std::string config, out = "runs/latest", shard = "0/1", data;
+  int threads = 0;
+  bool resume = false, save_paths = false, quiet = false;
+};
+
+void run(const RunCli& o, int& exit_code) {
+  const Experiment e = load_experiment(o.config);
+  RunOptions options;
+  options.out = o.out;
+  if (o.threads < 0) throw core::InputError(fmt::format("--threads {}: expected 0 (all cores) or more", o.threads));
+  options.threads = o.threads;
+  std::tie(options.shard_index, options.shard_count) = parse_shard(o.shard);
+  options.resume = o.resume;
+  options.save_paths = o.save_paths;
+  options.progress = !o.quiet;
+  if (!o.data.empty()) options.data_root = o.data;
+  const RunSummary s = run_experiment(e, options);
+  std::cout << s.tables_markdown;
+  fmt::print(stderr, "run '{}': {} cases in this shard, {} run now, {} resumed, {} errors, {:.1f} s -> {}\n", e.name,
+             s.cases, s.ran, s.resumed, s.errors, s.seconds, o.out);
+  if (s.errors > 0) {
+    fmt::print(stderr, "{} case(s) could not run: see the 'error' column of {}/records.csv\n", s.errors, o.out);
+    exit_code = 1;
+  }
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<RunCli>();
+  CLI::App* cmd = app.add_subcommand("run", "Run an experiment: every planner on every fixed problem; write records and tables");
+  cmd->add_option("--config", o->config, "experiment file (experiments/*.toml)")->default_val("experiments/paper.toml");
+  cmd->add_option("--out", o->out, "output directory")->default_val("runs/latest");
+  cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")->default_val(0);
+  cmd->add_option("--shard", o->shard, "run shard i of N (i/N), e.g. one Slurm array task")->default_val("0/1");
+  cmd->add_option("--data", o->data, "data root (default: $URABENCH_DATA, else ../shared/datasets)");
+  cmd->add_flag("--resume", o->resume, "keep finished records in --out and run only the rest");
+  cmd->add_flag("--save-paths", o->save_paths, "also write every path to paths.jsonl");
+  cmd->add_flag("--quiet", o->quiet, "no progress output");
+  cmd->callback([o, &exit_code] { run(*o, exit_code); });
+
+  auto dir = std::make_shared<std::string>();
+  auto penalty = std::make_shared<std::string>("2max");
+  CLI::App* tables = app.add_subcommand("tables", "Write the tables of a run directory from its records");
+  tables->add_option("dir", *dir, "run directory with records.jsonl")->required();
+  tables->add_option("--failure-penalty", *penalty, "2max (authors' code), max (paper text) or exclude")->default_val("2max");
+  tables->callback([dir, penalty] {
+    const auto records = analysis::read_records_jsonl((std::filesystem::path(*dir) / "records.jsonl").string());
+    std::cout << analysis::write_tables(*dir, records, analysis::parse_failure_penalty(*penalty));
+  });
+}
+
+}  // namespace urabench::harness

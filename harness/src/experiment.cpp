@@ -1,0 +1,154 @@
+#include "urabench/harness/experiment.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "urabench/analysis/tables.hpp"
+#include "urabench/core/error.hpp"
+
+namespace urabench::harness {
+namespace {
+
+using core::InputError;
+using nlohmann::json;
+
+void require_keys(const json& j, const std::set<std::string>& allowed, const std::string& where) {
+  if (!j.is_object()) throw InputError(fmt::format("{}: expected a table", where));
+  for (const auto& [k, v] : j.items()) {
+    if (!allowed.contains(k)) {
+      throw InputError(fmt::format("{}: unknown key '{}' (known: {})", where, k, fmt::join(allowed, ", ")));
+    }
+  }
+}
+
+template <class T>
+T get(const json& j, const std::string& key, const T& fallback, const std::string& where) {
+  if (!j.contains(key)) return fallback;
+  const json& v = j.at(key);
+  const bool ok = std::is_same_v<T, bool>          ? v.is_boolean()
+                  : std::is_integral_v<T>          ? v.is_number_integer()
+                  : std::is_floating_point_v<T>    ? v.is_number()
+                  : std::is_same_v<T, std::string> ? v.is_string()
+                                                   : true;
+  if (!ok) throw InputError(fmt::format("{}: key '{}' has the wrong type ({})", where, key, v.dump()));
+  return v.get<T>();
+}
+
+std::vector<PlannerSpec> parse_planners(const json& j, const std::string& key, const std::string& where) {
+  std::vector<PlannerSpec> out;
+  if (!j.contains(key)) return out;
+  if (!j.at(key).is_array()) throw InputError(fmt::format("{}: '{}' must be an array of tables ([[{}]])", where, key, key));
+  std::set<std::string> labels;
+  int i = 0;
+  for (const json& p : j.at(key)) {
+    const std::string w = fmt::format("{}: {}[{}]", where, key, i++);
+    require_keys(p, {"name", "label", "params"}, w);
+    PlannerSpec s;
+    s.name = get<std::string>(p, "name", "", w);
+    if (s.name.empty()) throw InputError(w + ": 'name' is required");
+    s.label = get<std::string>(p, "label", s.name, w);
+    if (p.contains("params")) {
+      if (!p.at("params").is_object()) throw InputError(w + ": 'params' must be a table");
+      s.params = p.at("params");
+    }
+    if (!labels.insert(s.label).second) throw InputError(fmt::format("{}: duplicate planner label '{}'", w, s.label));
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::filesystem::path resolve_project_path(const std::filesystem::path& p, const std::filesystem::path& experiment_file) {
+  if (p.is_absolute() || std::filesystem::exists(p)) return p;
+  const auto from_root = experiment_file.parent_path().parent_path() / p;
+  if (std::filesystem::exists(from_root)) return from_root;
+#ifdef URABENCH_SOURCE_DIR
+  const auto from_source = std::filesystem::path(URABENCH_SOURCE_DIR) / p;
+  if (std::filesystem::exists(from_source)) return from_source;
+#endif
+  return p;
+}
+
+Experiment parse_experiment(const json& j, const std::filesystem::path& file) {
+  const std::string where = file.string();
+  require_keys(j, {"name", "description", "seed", "grid", "data_root", "source", "failure_penalty", "datasets",
+                   "planners", "replanners", "simulation"},
+               where);
+  Experiment e;
+  e.file = file;
+  e.as_json = j;
+  e.name = get<std::string>(j, "name", file.stem().string(), where);
+  e.description = get<std::string>(j, "description", "", where);
+  const auto seed = get<std::int64_t>(j, "seed", 1, where);
+  if (seed < 0) throw InputError(where + ": 'seed' must be >= 0");
+  e.seed = static_cast<std::uint64_t>(seed);
+  e.grid = get<int>(j, "grid", 600, where);
+  if (e.grid < 8 || e.grid > 20000) throw InputError(fmt::format("{}: 'grid' = {} must be in 8..20000", where, e.grid));
+  if (j.contains("data_root")) e.data_root = get<std::string>(j, "data_root", "", where);
+  if (j.contains("source")) {
+    if (!j.at("source").is_object()) throw InputError(where + ": 'source' must be a table with a 'type'");
+    e.source = j.at("source");
+  }
+  e.failure_penalty = get<std::string>(j, "failure_penalty", "2max", where);
+  try {
+    (void)analysis::parse_failure_penalty(e.failure_penalty);
+  } catch (const InputError& err) {
+    throw InputError(fmt::format("{}: {}", where, err.what()));
+  }
+  if (!j.contains("datasets") || !j.at("datasets").is_array() || j.at("datasets").empty()) {
+    throw InputError(where + ": needs at least one [[datasets]] table");
+  }
+  int i = 0;
+  for (const json& d : j.at("datasets")) {
+    const std::string w = fmt::format("{}: datasets[{}]", where, i++);
+    require_keys(d, {"name", "split", "problems", "required", "max_images", "max_problems_per_image"}, w);
+    DatasetSpec s;
+    s.name = get<std::string>(d, "name", "", w);
+    if (s.name.empty()) throw InputError(w + ": 'name' is required");
+    s.split = get<std::string>(d, "split", "test", w);
+    const std::string problems = get<std::string>(d, "problems", "", w);
+    if (problems.empty()) throw InputError(w + ": 'problems' (a CSV under datasets/problems/) is required");
+    s.problems = resolve_project_path(problems, file);
+    s.required = get<bool>(d, "required", false, w);
+    s.max_images = get<int>(d, "max_images", 0, w);
+    s.max_problems_per_image = get<int>(d, "max_problems_per_image", 0, w);
+    if (s.max_images < 0 || s.max_problems_per_image < 0) throw InputError(w + ": limits must be >= 0");
+    e.datasets.push_back(std::move(s));
+  }
+  e.planners = parse_planners(j, "planners", where);
+  e.replanners = parse_planners(j, "replanners", where);
+  if (e.planners.empty() && e.replanners.empty()) throw InputError(where + ": needs [[planners]] or [[replanners]]");
+  if (j.contains("simulation")) {
+    if (!j.at("simulation").is_object()) throw InputError(where + ": 'simulation' must be a table");
+    e.simulation = j.at("simulation");
+  }
+  return e;
+}
+
+Experiment load_experiment(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw InputError(fmt::format("{}: no such experiment file", file.string()));
+  json j;
+  if (file.extension() == ".json") {
+    std::ifstream in(file);
+    j = json::parse(in, nullptr, false);
+    if (j.is_discarded()) throw InputError(fmt::format("{}: not valid JSON", file.string()));
+  } else {
+    try {
+      const toml::table t = toml::parse_file(file.string());
+      std::ostringstream ss;
+      ss << toml::json_formatter{t};
+      j = json::parse(ss.str());
+    } catch (const toml::parse_error& err) {
+      const auto& at = err.source().begin;
+      throw InputError(fmt::format("{}:{}:{}: {}", file.string(), at.line, at.column, err.description()));
+    }
+  }
+  return parse_experiment(j, file);
+}
+
+}  // namespace urabench::harness

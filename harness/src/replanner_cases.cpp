@@ -1,0 +1,78 @@
+// Replanner cases (Table III): the shared move-sense-replan loop on the case's prediction and
+// ground truth, one record per run.
+#include <fmt/format.h>
+
+#include <set>
+
+#include "urabench/core/error.hpp"
+#include "urabench/harness/case_runners.hpp"
+#include "urabench/planners/params.hpp"
+#include "urabench/replanning/registry.hpp"
+#include "urabench/replanning/replanner.hpp"
+#include "urabench/replanning/simulate.hpp"
+
+namespace urabench::harness {
+namespace {
+
+replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
+  replanning::SimulationOptions o;
+  planners::ParamReader reader(j, "simulation");
+  reader.read("sensor_radius", o.sensor_radius).read("sensor_rays", o.sensor_rays).read("max_steps", o.max_steps);
+  reader.finish();
+  return o;
+}
+
+}  // namespace
+
+PlannerSet::PlannerSet(const std::vector<PlannerBlueprint>& blueprints) : blueprints_(&blueprints) {
+  static_.resize(blueprints.size());
+  dynamic_.resize(blueprints.size());
+}
+PlannerSet::PlannerSet(PlannerSet&&) noexcept = default;
+PlannerSet::~PlannerSet() = default;
+
+void append_replanner_blueprints(const Experiment& e, std::vector<PlannerBlueprint>& out) {
+  if (e.replanners.empty()) return;
+  (void)simulation_options(e.simulation);  // fail early on bad keys
+  std::set<std::string> labels;
+  for (const auto& b : out) labels.insert(b.label);
+  for (const PlannerSpec& s : e.replanners) {
+    if (!labels.insert(s.label).second) {
+      throw core::InputError(fmt::format("{}: label '{}' is used by a planner and a replanner", e.file.string(), s.label));
+    }
+    const auto r = replanning::make_replanner(s.name, s.params);
+    out.push_back({PlannerKind::replanner, s.name, s.label, s.params,
+                   hash_hex(s.name + r->parameters().dump() + e.simulation.dump())});
+  }
+}
+
+replanning::Replanner& PlannerSet::replanner(std::size_t i) {
+  if (!dynamic_[i]) {
+    const auto& b = (*blueprints_)[i];
+    dynamic_[i] = replanning::make_replanner(b.name, b.params);
+  }
+  return *dynamic_[i];
+}
+
+CaseOutcome run_replanner_case(PlannerSet& planners, std::size_t planner_index, const CaseContext& c) {
+  CaseOutcome out{base_record(c), {}};
+  check_maps(c);
+  const replanning::ReplanningProblem problem{&c.maps->probability, &c.maps->ground_truth, c.problem.start,
+                                              c.problem.goal};
+  replanning::ReplanningResult res =
+      replanning::simulate(problem, planners.replanner(planner_index), simulation_options(c.experiment.simulation));
+  fill_metrics(out.record, res.path, res.reached_goal, c);
+  out.record.failure = res.failure;
+  out.record.expanded = res.expanded;
+  out.record.steps = res.steps;
+  out.record.replans = res.replans;
+  out.record.resets = res.tree_resets;
+  out.record.initial_seconds = res.initial_seconds;
+  out.record.replan_seconds = res.replan_seconds;
+  out.record.worst_replan_seconds = res.max_replan_seconds;
+  out.record.seconds = res.initial_seconds + res.replan_seconds;
+  out.path = std::move(res.path);
+  return out;
+}
+
+}  // namespace urabench::harness

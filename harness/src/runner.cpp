@@ -1,0 +1,193 @@
+#include "urabench/harness/runner.hpp"
+
+#include <fmt/format.h>
+#include <oneapi/tbb/enumerable_thread_specific.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for_each.h>
+
+#include <chrono>
+#include <charconv>
+#include <map>
+
+#include "urabench/analysis/metrics.hpp"
+#include "urabench/analysis/tables.hpp"
+#include "urabench/core/error.hpp"
+#include "urabench/datasets/dataset.hpp"
+#include "urabench/datasets/probability_source.hpp"
+#include "urabench/datasets/problems.hpp"
+#include "urabench/harness/case_runners.hpp"
+#include "urabench/harness/manifest.hpp"
+#include "urabench/harness/progress.hpp"
+#include "urabench/harness/record_writer.hpp"
+
+namespace urabench::harness {
+namespace {
+
+namespace fs = std::filesystem;
+using core::InputError;
+
+std::uint64_t mix(std::uint64_t h, const std::string& s) {
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return (h ^ 0xff) * 1099511628211ull;  // separator, so ("ab","c") != ("a","bc")
+}
+
+// All problems of one image, with the image's record; maps are loaded once per image.
+struct ImageWork {
+  datasets::ImageRecord image;
+  std::vector<datasets::Problem> problems;
+  std::vector<std::size_t> cases;  // indices into the case list
+};
+
+struct Case {
+  std::size_t image;
+  std::size_t problem;
+  std::size_t planner;  // index into the planner list (static first, then replanners)
+  std::string key;
+};
+
+}  // namespace
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  int i = -1, n = -1;
+  if (slash != std::string::npos) {
+    std::from_chars(text.data(), text.data() + slash, i);
+    std::from_chars(text.data() + slash + 1, text.data() + text.size(), n);
+  }
+  if (n < 1 || i < 0 || i >= n) throw InputError(fmt::format("--shard '{}': expected i/N with 0 <= i < N", text));
+  return {i, n};
+}
+
+std::uint64_t case_seed(std::uint64_t run_seed, const std::string& a, const std::string& b, const std::string& c,
+                        const std::string& d) {
+  std::uint64_t h = 1469598103934665603ull ^ (run_seed * 0x9E3779B97F4A7C15ull);
+  h = mix(mix(mix(mix(h, a), b), c), d);
+  // splitmix64 finaliser for well-spread bits
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebull;
+  return h ^ (h >> 31);
+}
+
+RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunSummary summary;
+  const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
+  tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+
+  // Planners are built once up front so that bad names or parameters fail before any work.
+  const std::vector<PlannerBlueprint> blueprints = make_blueprints(e);
+  const auto source = datasets::make_probability_source(e.source);
+  const auto root = datasets::data_root(options.data_root ? options.data_root : e.data_root);
+
+  // Enumerate cases in a fixed order: datasets as configured, images by stem, problems by id, planners.
+  std::vector<ImageWork> images;
+  std::vector<Case> cases;
+  for (const DatasetSpec& d : e.datasets) {
+    const bool synthetic = d.name == "synthetic";
+    if (!synthetic && (!root || !datasets::dataset_present(d.name, *root))) {
+      const std::string why = fmt::format("dataset '{}' not found under {}", d.name,
+                                          root ? root->string() : "any data root (set --data or URABENCH_DATA)");
+      if (d.required) throw InputError(why);
+      fmt::print(stderr, "skipping: {}\n", why);
+      summary.skipped.push_back(why);
+      continue;
+    }
+    const auto listing = datasets::list_split(d.name, d.split, root.value_or(fs::path{}));
+    std::map<std::string, const datasets::ImageRecord*> by_stem;
+    for (const auto& r : listing) by_stem[r.stem] = &r;
+    std::map<std::string, std::vector<datasets::Problem>> problems_by_image;
+    for (const auto& p : datasets::read_problems_csv(d.problems)) {
+      if (p.dataset == d.name && p.split == d.split) problems_by_image[p.image].push_back(p);
+    }
+    if (problems_by_image.empty()) {
+      throw InputError(fmt::format("{}: no problems for dataset '{}' split '{}'", d.problems.string(), d.name, d.split));
+    }
+    int taken = 0;
+    for (auto& [stem, problems] : problems_by_image) {
+      if (d.max_images > 0 && taken >= d.max_images) break;
+      const auto it = by_stem.find(stem);
+      datasets::ImageRecord record = it != by_stem.end() ? *it->second
+                                                         : datasets::ImageRecord{d.name, d.split, stem, {}, {}};
+      std::sort(problems.begin(), problems.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+      if (d.max_problems_per_image > 0 && problems.size() > static_cast<std::size_t>(d.max_problems_per_image)) {
+        problems.resize(static_cast<std::size_t>(d.max_problems_per_image));
+      }
+      images.push_back({std::move(record), std::move(problems), {}});
+      ++taken;
+      const std::size_t img = images.size() - 1;
+      for (std::size_t p = 0; p < images[img].problems.size(); ++p) {
+        for (std::size_t k = 0; k < blueprints.size(); ++k) {
+          const auto& pr = images[img].problems[p];
+          cases.push_back({img, p, k, fmt::format("{}/{}/{}/{}/{}", pr.dataset, pr.split, pr.image, pr.id, blueprints[k].label)});
+        }
+      }
+    }
+  }
+
+  RecordWriter writer(options.out, options.resume, options.save_paths);
+  nlohmann::json manifest = build_manifest_base(e.as_json, threads);
+  manifest["shard"] = {options.shard_index, options.shard_count};
+  manifest["status"] = "running";
+  manifest["source"] = {{"name", source->name()}, {"parameters", source->parameters()}};
+  write_manifest(options.out, manifest);
+
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(options.shard_count)) != options.shard_index) continue;
+    ++summary.cases;
+    if (writer.done().contains(cases[i].key)) {
+      ++summary.resumed;
+      continue;
+    }
+    images[cases[i].image].cases.push_back(i);
+  }
+  std::vector<ImageWork*> work;
+  for (auto& w : images) {
+    if (!w.cases.empty()) work.push_back(&w);
+  }
+
+  Progress progress(summary.cases - summary.resumed, options.progress);
+  tbb::enumerable_thread_specific<PlannerSet> planner_sets([&] { return PlannerSet(blueprints); });
+  std::atomic<std::size_t> ran{0};
+  tbb::parallel_for_each(work.begin(), work.end(), [&](ImageWork* w) {
+    const datasets::Problem& first = w->problems.front();
+    std::optional<datasets::SceneMaps> maps;
+    std::string load_error;
+    try {
+      maps = source->load(w->image, first.grid_width, first.grid_height,
+                          case_seed(e.seed, w->image.dataset, w->image.split, w->image.stem));
+    } catch (const std::exception& ex) {
+      load_error = ex.what();
+    }
+    tbb::parallel_for_each(w->cases.begin(), w->cases.end(), [&](std::size_t ci) {
+      const Case& c = cases[ci];
+      const datasets::Problem& p = w->problems[c.problem];
+      const PlannerBlueprint& bp = blueprints[c.planner];
+      CaseContext ctx{e, p, maps ? &*maps : nullptr, load_error, bp,
+                      case_seed(e.seed, p.dataset, p.image, std::to_string(p.id), bp.label)};
+      CaseOutcome out = run_case(planner_sets.local(), c.planner, ctx);
+      writer.append(out.record, options.save_paths ? &out.path : nullptr);
+      progress.tick();
+      ran.fetch_add(1, std::memory_order_relaxed);
+    });
+  });
+  progress.finish();
+  summary.ran = ran.load();
+
+  const auto records = writer.finalize();
+  for (const auto& r : records) summary.errors += r.error.empty() ? 0 : 1;
+  summary.tables_markdown =
+      analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty));
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  manifest["status"] = "complete";
+  manifest["cases"] = {{"in_shard", summary.cases}, {"ran", summary.ran}, {"resumed", summary.resumed},
+                       {"records", records.size()}, {"errors", summary.errors}};
+  manifest["skipped"] = summary.skipped;
+  manifest["seconds"] = summary.seconds;
+  write_manifest(options.out, manifest);
+  return summary;
+}
+
+}  // namespace urabench::harness

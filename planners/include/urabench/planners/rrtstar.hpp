@@ -1,0 +1,64 @@
+#pragma once
+// RRT* (Karaman & Frazzoli 2011, Algorithm 6) on the binary map "traversable iff M(s) >= 0.5",
+// with the paper's constants: step size 5, rewiring radius 50 (fixed, not shrinking with n),
+// 10 000 iterations, collision checks along Bresenham lines. Vertices sit on grid cells.
+// Unlike the authors' code (PAPER-FACTS.md section 5) the parent is the cheapest collision-free
+// neighbour, and the goal is joined to the cheapest vertex within the radius that sees it.
+// Like the paper, every iteration runs (no early exit) and the best path at the end is returned.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "urabench/planners/planner.hpp"
+#include "urabench/planners/sampling/bucket_grid.hpp"
+#include "urabench/planners/sampling/rrt_tree.hpp"
+
+namespace urabench::planners {
+
+struct RrtStarParams {
+  float threshold = 0.5f;         // binary map, as the paper's A*
+  double step_size = 5.0;         // the paper's step size (cells)
+  double radius = 50.0;           // the paper's rewiring radius (cells), also the goal connection radius
+  std::uint32_t iterations = 10000;
+  // Probability of sampling the goal. 0 (uniform sampling, the textbook RRT*): the goal is joined
+  // through the radius, so no bias is needed to reach it.
+  double goal_bias = 0.0;
+
+  nlohmann::json to_json() const;
+  // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
+  RrtStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
+};
+
+class RrtStar final : public StaticPlanner {
+ public:
+  RrtStar(std::string name, RrtStarParams params);
+  std::string_view name() const override { return name_; }
+  nlohmann::json parameters() const override { return params_.to_json(); }
+  PlanResult plan(const PlanningProblem& problem) override;
+  const RrtStarParams& params() const { return params_; }
+
+  // Debug check of the tree of the last plan (see sampling::RrtTree::check), plus every tree edge
+  // being collision-free. Empty when all holds. Call only while the last problem's grid is alive.
+  std::string check_tree() const;
+
+ private:
+  bool traversable(Cell c) const;
+  bool line_free(Cell from, Cell to) const;
+  Cell steer(Cell from, Cell toward) const;
+  std::int32_t choose_parent(Cell c, std::int32_t nearest);
+  void rewire(std::int32_t v);
+  std::vector<Cell> rasterise(std::int32_t last, Cell goal, double& cost) const;
+
+  std::string name_;
+  RrtStarParams params_;
+  const core::ProbabilityGrid* map_ = nullptr;  // the last problem's grid
+  sampling::RrtTree tree_;
+  sampling::BucketGrid index_;
+  std::vector<std::int32_t> vertex_at_;                  // per cell: the vertex there, or -1
+  int vertex_at_width_ = -1;                              // grid width vertex_at_ is indexed with
+  std::vector<std::pair<double, std::int32_t>> near_;    // (cost through, vertex) of a radius query
+  std::vector<std::int32_t> goal_candidates_;            // vertices within the radius that see the goal
+};
+
+}  // namespace urabench::planners

@@ -1,0 +1,56 @@
+#pragma once
+// URA* (the paper, Algorithms 1-2): an anytime ARA* search (Likhachev, Gordon & Thrun 2003) on the
+// continuous probability map. No cell is an obstacle, so a path always exists.
+//   priority   f(s) = g(s) + eps * (d(s, goal) - alpha * M(s))      (d: Euclidean, in cells)
+//   step cost  c(s -> s') = w_p * (1 - M(s')) + w_d * L,  L = 1 or sqrt(2)
+// eps falls from epsilon0 by epsilon_step per pass and the last pass runs with eps = 1. Each pass is
+// ARA*'s ImprovePath; OPEN and INCONS carry over between passes as in ARA* (the authors' code never
+// runs a second pass and leaves eps out of the priority: PAPER-FACTS.md section 5).
+// With alpha = 0 and w_d >= 1 the heuristic is admissible and consistent, and every pass is
+// eps-suboptimal; with the paper's alpha = 1000 the heuristic is a traversability bias, not a bound.
+#include <string>
+#include <vector>
+
+#include "urabench/planners/planner.hpp"
+#include "urabench/planners/search/ara_workspace.hpp"
+#include "urabench/planners/search/grid_workspace.hpp"
+#include "urabench/planners/search/indexed_heap.hpp"
+
+namespace urabench::planners {
+
+struct UraStarParams {
+  double alpha = 1000.0;      // weight of M(s) in the heuristic (authors' code)
+  double epsilon0 = 6.2;      // first pass (authors' code)
+  double epsilon_step = 0.8;  // decrease per pass (authors' code)
+  double w_p = 1.0;           // weight of the traversability cost 1 - M(s) (the paper's cost)
+  double w_d = 0.0;           // weight of the step length (0: the paper's cost has no distance term)
+  // Kept for parity with the A* family: on the continuous map every cell may be entered, so the
+  // rule never removes a move.
+  bool corner_cutting = true;
+  double time_budget_s = 0.0;  // 0: run every pass; else stop after the pass in which it ran out
+
+  nlohmann::json to_json() const;
+  // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
+  UraStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
+  // eps of each pass: epsilon0, epsilon0 - step, ..., with the last pass clamped to exactly 1.
+  std::vector<double> epsilon_schedule() const;
+};
+
+class UraStar final : public StaticPlanner {
+ public:
+  UraStar(std::string name, UraStarParams params);
+  std::string_view name() const override { return name_; }
+  nlohmann::json parameters() const override { return params_.to_json(); }
+  // Throws core::InputError also when a probability lies outside [0, 1] (a negative step cost).
+  PlanResult plan(const PlanningProblem& problem) override;
+  const UraStarParams& params() const { return params_; }
+
+ private:
+  std::string name_;
+  UraStarParams params_;
+  search::AraWorkspace ws_;
+  search::IndexedHeap<search::FKey> open_;
+  std::vector<Cell> pass_path_;  // the path traced after a pass, reused
+};
+
+}  // namespace urabench::planners

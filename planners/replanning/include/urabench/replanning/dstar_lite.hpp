@@ -1,0 +1,52 @@
+#pragma once
+// `dstarlite`: D* Lite (Koenig & Likhachev 2002, optimised version, Fig. 4) as the paper's
+// replanning baseline: backward search from the goal, 8-connected, a move costs its length
+// (1 or sqrt(2); the authors' code used 2 for diagonals, a defect), blocked cells infinite. The
+// belief starts all free, as the authors ran it.
+#include <string>
+
+#include "urabench/replanning/dstar_lite_core.hpp"
+#include "urabench/replanning/replanner.hpp"
+
+namespace urabench::replanning {
+
+struct DStarLiteParams {
+  BeliefSpec belief{BeliefKind::free, 0.5f};
+  ReplanHeuristic::Kind heuristic = ReplanHeuristic::Kind::octile;
+  bool check_invariants = false;  // debug: verify the D* Lite invariants after every search (slow)
+
+  nlohmann::json to_json() const;
+  // Keys: belief, belief_threshold, heuristic, check_invariants.
+  DStarLiteParams with(const nlohmann::json& overrides, const std::string& planner) const;
+};
+
+class DStarLite final : public Replanner {
+ public:
+  explicit DStarLite(DStarLiteParams params = {}, std::string name = "dstarlite");
+
+  std::string_view name() const override { return name_; }
+  nlohmann::json parameters() const override { return params_.to_json(); }
+  BeliefSpec belief_spec() const override { return params_.belief; }
+  void initialise(const BeliefMap& belief, core::Cell start, core::Cell goal) override;
+  void move_to(core::Cell robot) override { core_.move_start(robot); }
+  void update(std::span<const std::uint32_t> changed) override;
+  std::optional<core::Cell> next_step() const override { return core_.next_step(); }
+  std::vector<core::Cell> current_path() const override { return core_.path(); }
+  double current_cost() const override { return core_.start_cost(); }
+  std::uint64_t expansions() const override { return core_.expanded() - expanded_before_; }
+
+  const DStarLiteCore& core() const noexcept { return core_; }
+
+ private:
+  void search();
+
+  std::string name_;
+  DStarLiteParams params_;
+  CostModel model_{};
+  const BeliefMap* belief_ = nullptr;
+  EdgeCosts costs_;
+  DStarLiteCore core_;
+  std::uint64_t expanded_before_ = 0;
+};
+
+}  // namespace urabench::replanning

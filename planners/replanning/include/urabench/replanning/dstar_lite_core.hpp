@@ -1,0 +1,94 @@
+#pragma once
+// D* Lite, the optimised version (Koenig & Likhachev 2002, "D* Lite", Fig. 4): a backward
+// incremental search from the goal on the 8-connected grid, with the key modifier k_m so that the
+// queue need not be reordered when the robot moves. g and rhs live in flat per-cell arrays; the
+// queue is an indexed heap with decrease-key and removal. Shared by `dstarlite` and `urdstar`
+// (which seeds g from its URA* tree and uses its own heuristic).
+//
+// Edge cost c(u, v) is the cost of entering v (EdgeCosts), so a change in the belief of cell v
+// changes the eight edges into v; `cost_changed` updates rhs of the eight neighbours from the old
+// and new costs, and an rhs that depended on a now more expensive edge is recomputed as the best
+// successor (c + g) - not set to infinity, which was a defect of the authors' code.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "urabench/core/cell.hpp"
+#include "urabench/planners/search/indexed_heap.hpp"
+#include "urabench/replanning/edge_costs.hpp"
+#include "urabench/replanning/replan_heuristic.hpp"
+
+namespace urabench::replanning {
+
+struct DStarKey {
+  double k1;
+  double k2;
+  friend bool operator<(const DStarKey& a, const DStarKey& b) {
+    return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2);
+  }
+};
+
+class DStarLiteCore {
+ public:
+  // Initialize() of the paper: g = rhs = infinity everywhere, rhs(goal) = 0, queue = {goal}.
+  // `costs` must outlive the search and be refreshed by the caller before cost_changed().
+  void initialise(int width, int height, core::Cell start, core::Cell goal, const EdgeCosts* costs,
+                  const ReplanHeuristic& heuristic);
+  // Replaces every g by seed_g (infinity: not in the tree), recomputes every rhs from it and
+  // queues exactly the locally inconsistent cells; k_m restarts at 0 from the current start.
+  void seed(std::span<const double> seed_g);
+
+  void compute_shortest_path();
+  void move_start(core::Cell robot) { start_ = robot; }
+  // Once before each batch of cost changes: k_m += h(s_last, s_start); s_last = s_start.
+  void begin_cost_changes();
+  // The entering costs of v changed from {old_straight, old_diagonal} to what `costs` holds now.
+  void cost_changed(std::uint32_t v, double old_straight, double old_diagonal);
+  // Swaps the heuristic (URD*'s gamma schedule) and recomputes every queued key.
+  void set_heuristic(const ReplanHeuristic& heuristic);
+  const ReplanHeuristic& heuristic() const noexcept { return h_; }
+
+  core::Cell start() const noexcept { return start_; }
+  core::Cell goal() const noexcept { return goal_; }
+  double g(std::uint32_t i) const noexcept { return g_[i]; }
+  double rhs(std::uint32_t i) const noexcept { return rhs_[i]; }
+  // Cost of the best move from the robot plus g there (0 at the goal): the plan's cost to go.
+  double start_cost() const;
+  // argmin over successors s' of c(s_start, s') + g(s'); nullopt when that is infinite.
+  std::optional<core::Cell> next_step() const { return best_move(start_); }
+  // The greedy path robot..goal of next_step moves; empty when it does not reach the goal within
+  // width*height moves (no path, or a loop that an inconsistent heuristic can leave).
+  std::vector<core::Cell> path() const;
+
+  std::uint64_t expanded() const noexcept { return expanded_; }
+  std::size_t queue_size() const noexcept { return open_.size(); }
+  std::size_t bytes() const noexcept;
+
+  // Debug check of D* Lite's invariants; returns a description of the first violation, or an
+  // empty string: heap order and positions; rhs(s) = min over successors of c + g (0 at the goal)
+  // for every cell; a cell is queued iff g != rhs; with check_keys, every queued key is a lower
+  // bound of the key the cell would get now (holds for consistent heuristics).
+  std::string check_invariants(bool check_keys = true) const;
+
+ private:
+  DStarKey key(std::uint32_t s) const;
+  double best_successor(std::uint32_t s) const;
+  std::optional<core::Cell> best_move(core::Cell from) const;
+  void update_vertex(std::uint32_t s);
+  std::uint32_t index(core::Cell c) const { return static_cast<std::uint32_t>(c.y * width_ + c.x); }
+
+  int width_ = 0, height_ = 0;
+  core::Cell start_{}, goal_{}, last_{};
+  std::uint32_t goal_i_ = 0;
+  double km_ = 0.0;
+  const EdgeCosts* costs_ = nullptr;
+  ReplanHeuristic h_{};
+  std::vector<double> g_, rhs_;
+  std::vector<std::int32_t> heap_pos_;
+  planners::search::IndexedHeap<DStarKey> open_;
+  std::uint64_t expanded_ = 0;
+};
+
+}  // namespace urabench::replanning

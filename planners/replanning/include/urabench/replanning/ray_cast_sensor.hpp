@@ -1,0 +1,47 @@
+#pragma once
+// The simulated range sensor of the paper's replanning experiments (section III-C): from the robot
+// cell, N rays evenly spread over 360 degrees out to radius R, rasterised with Bresenham (1965).
+// Along each ray every cell up to and including the first ground-truth obstacle gets its true
+// state in the belief; rays are clipped at the grid border. Defaults R = 100, N = 500 follow the
+// paper (the authors' D* Lite used 300 rays).
+#include <cstdint>
+#include <vector>
+
+#include "urabench/core/cell.hpp"
+#include "urabench/core/grid.hpp"
+#include "urabench/replanning/belief.hpp"
+
+namespace urabench::replanning {
+
+class RayCastSensor {
+ public:
+  // Throws core::InputError for radius < 0 or rays < 1.
+  RayCastSensor(int radius = 100, int rays = 500);
+
+  int radius() const noexcept { return radius_; }
+  int rays() const noexcept { return rays_; }
+
+  // Senses from `robot`: updates `belief` from `ground_truth` (1 = traversable) and appends the
+  // index of every cell whose belief changed to `changed` (each at most once per scan). Returns the
+  // number of cells appended. Allocates nothing once `changed` has grown to its working size.
+  std::size_t scan(Cell robot, const core::BinaryGrid& ground_truth, BeliefMap& belief,
+                   std::vector<std::uint32_t>& changed) const;
+
+  // The same, and also marks every observed cell in `seen` (one flag per cell, owned by the caller
+  // because the sensor keeps no state), adding first observations to `newly_seen`.
+  std::size_t scan(Cell robot, const core::BinaryGrid& ground_truth, BeliefMap& belief,
+                   std::vector<std::uint32_t>& changed, std::vector<std::uint8_t>& seen,
+                   std::uint64_t& newly_seen) const;
+
+ private:
+  template <class OnCell>
+  void cast(Cell robot, const core::BinaryGrid& ground_truth, OnCell&& on_cell) const;
+
+  int radius_;
+  int rays_;
+  // Ray r covers offsets_[ray_begin_[r] .. ray_begin_[r + 1]), origin first; computed once.
+  std::vector<Cell> offsets_;
+  std::vector<std::uint32_t> ray_begin_;
+};
+
+}  // namespace urabench::replanning

@@ -1,0 +1,69 @@
+#pragma once
+// `rrastar`: Rapidly Replanning A* (Ganganath, Cheng & Tse 2016). A* searches backward from the
+// goal towards the robot; when sensing changes cells, the part of the search tree that depended on
+// a cell that became more expensive (its subtree) is removed, the closed cells bordering the
+// removed region and every cell that became cheaper are reopened, the open list is re-keyed for
+// the robot's new position, and the search resumes instead of restarting. A better parent updates
+// both g and the parent (the authors' code updated only f, a defect). With a consistent heuristic
+// the resumed search stops when min f over OPEN >= g(robot), and then the parent chain from the
+// robot is a shortest path in the belief.
+#include <string>
+#include <vector>
+
+#include "urabench/planners/search/grid_workspace.hpp"
+#include "urabench/planners/search/indexed_heap.hpp"
+#include "urabench/replanning/edge_costs.hpp"
+#include "urabench/replanning/replan_heuristic.hpp"
+#include "urabench/replanning/replanner.hpp"
+#include "urabench/replanning/search_tree.hpp"
+
+namespace urabench::replanning {
+
+struct RraStarParams {
+  BeliefSpec belief{BeliefKind::free, 0.5f};  // the authors ran RRA* on an all-free belief
+  ReplanHeuristic::Kind heuristic = ReplanHeuristic::Kind::octile;
+
+  nlohmann::json to_json() const;
+  // Keys: belief, belief_threshold, heuristic.
+  RraStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
+};
+
+class RraStar final : public Replanner {
+ public:
+  explicit RraStar(RraStarParams params = {}, std::string name = "rrastar");
+
+  std::string_view name() const override { return name_; }
+  nlohmann::json parameters() const override { return params_.to_json(); }
+  BeliefSpec belief_spec() const override { return params_.belief; }
+  void initialise(const BeliefMap& belief, core::Cell start, core::Cell goal) override;
+  void move_to(core::Cell robot) override { robot_ = robot; }
+  void update(std::span<const std::uint32_t> changed) override;
+  std::optional<core::Cell> next_step() const override;
+  std::vector<core::Cell> current_path() const override;
+  double current_cost() const override { return g_[index(robot_)]; }
+  std::uint64_t expansions() const override { return expanded_; }
+
+ private:
+  std::uint32_t index(core::Cell c) const { return static_cast<std::uint32_t>(c.y * width_ + c.x); }
+  planners::search::FKey key(std::uint32_t s) const;
+  void search();
+  void reopen(std::uint32_t s);
+  void cut_below(std::uint32_t v);
+
+  std::string name_;
+  RraStarParams params_;
+  CostModel model_{};
+  const BeliefMap* belief_ = nullptr;
+  EdgeCosts costs_;
+  int width_ = 0, height_ = 0;
+  core::Cell robot_{}, goal_{};
+  ReplanHeuristic h_{};
+  std::vector<double> g_;
+  std::vector<std::int32_t> heap_pos_;  // >= 0 open, kNotQueued unvisited, kClosed closed
+  SearchTree tree_;                     // parent = next cell towards the goal
+  planners::search::IndexedHeap<planners::search::FKey> open_;
+  std::vector<std::uint32_t> removed_;  // reused buffer
+  std::uint64_t expanded_ = 0;
+};
+
+}  // namespace urabench::replanning

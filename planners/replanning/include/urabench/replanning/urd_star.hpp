@@ -1,0 +1,92 @@
+#pragma once
+// `urdstar`: the paper's URD* (Algorithms 3 and 4). The initial tree is a URA*-style backward
+// search over the robot's belief (ura_tree.hpp), its g-values seed D* Lite, and every change the
+// sensor reports is repaired with D* Lite (dstar_lite_core.hpp) under the URD* heuristic
+// (replan_heuristic.hpp). The authors' additions are parameters with their values as defaults:
+//  - gamma starts at sqrt(2); every gamma_period replans it is divided by gamma_divisor when the
+//    tree was reset since the last change of gamma, else increased by gamma_increment;
+//  - the tree is reset (rebuilt from scratch from the robot's cell) when the robot stops making
+//    progress: stall_steps consecutive moves without a cell not visited since the last reset, or
+//    a two-cell oscillation A-B-A-B;
+//  - entering a cell costs (1 - M(target)) + 1 straight / + 1.1 diagonal; sensed obstacles are
+//    infinite.
+// The URD* heuristic is inconsistent in general, so the repaired plan need not be optimal. With
+// heuristic = euclidean and diagonal_step >= sqrt(2) (every move costs at least its length) the
+// heuristic is consistent and D* Lite's guarantee holds; the tests use that setting.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "urabench/replanning/dstar_lite_core.hpp"
+#include "urabench/replanning/replanner.hpp"
+#include "urabench/replanning/ura_tree.hpp"
+
+namespace urabench::replanning {
+
+struct UrdStarParams {
+  BeliefSpec belief{BeliefKind::probability, 0.5f};
+  UraTreeParams tree{};
+  double straight_step = 1.0;
+  double diagonal_step = 1.1;
+  ReplanHeuristic::Kind heuristic = ReplanHeuristic::Kind::urd_paper;
+  double u_offset = 0.7;  // authors' u(s) variant only
+  double gamma0 = core::kSqrt2;
+  std::uint32_t gamma_period = 10;
+  double gamma_divisor = 1.7;
+  double gamma_increment = 1.2;
+  std::uint32_t stall_steps = 4;  // 0 disables
+  bool detect_oscillation = true;
+  bool check_invariants = false;  // debug: D* Lite invariants after every search (keys only when consistent)
+
+  nlohmann::json to_json() const;
+  // Keys: the field names above, with the tree's as alpha, epsilon0, epsilon_step.
+  UrdStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
+};
+
+class UrdStar final : public Replanner {
+ public:
+  explicit UrdStar(UrdStarParams params = {}, std::string name = "urdstar");
+
+  std::string_view name() const override { return name_; }
+  nlohmann::json parameters() const override { return params_.to_json(); }
+  BeliefSpec belief_spec() const override { return params_.belief; }
+  void initialise(const BeliefMap& belief, core::Cell start, core::Cell goal) override;
+  void move_to(core::Cell robot) override;
+  void update(std::span<const std::uint32_t> changed) override;
+  std::optional<core::Cell> next_step() const override { return core_.next_step(); }
+  std::vector<core::Cell> current_path() const override { return core_.path(); }
+  double current_cost() const override { return core_.start_cost(); }
+  std::uint64_t expansions() const override { return tree_expanded_ + core_.expanded() - core_base_; }
+  std::uint64_t tree_resets() const override { return resets_; }
+
+  double gamma() const noexcept { return gamma_; }
+  const DStarLiteCore& core() const noexcept { return core_; }
+
+ private:
+  ReplanHeuristic heuristic() const;
+  void build_tree(core::Cell from);
+  void search();
+  bool stalled() const;
+  void count_replan();
+
+  std::string name_;
+  UrdStarParams params_;
+  CostModel model_{};
+  const BeliefMap* belief_ = nullptr;
+  EdgeCosts costs_;
+  UraTreeSearch ura_;
+  std::vector<double> seed_g_;
+  DStarLiteCore core_;
+  core::Cell goal_{}, robot_{};
+  double gamma_ = core::kSqrt2;
+  bool reset_since_gamma_change_ = false;
+  std::uint64_t replans_ = 0, resets_ = 0, tree_expanded_ = 0, core_base_ = 0;
+  // Progress detection: cells visited since the last reset (epoch stamps), the last four cells.
+  std::vector<std::uint32_t> visited_;
+  std::uint32_t epoch_ = 0;
+  std::uint32_t moves_without_new_cell_ = 0;
+  std::array<core::Cell, 4> recent_{};
+  std::uint32_t recent_count_ = 0;
+};
+
+}  // namespace urabench::replanning

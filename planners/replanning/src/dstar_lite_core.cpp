@@ -1,0 +1,226 @@
+#include "urabench/replanning/dstar_lite_core.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "urabench/core/neighbourhood.hpp"
+
+namespace urabench::replanning {
+
+using core::Cell;
+using core::kEightNeighbours;
+
+void DStarLiteCore::initialise(int width, int height, Cell start, Cell goal, const EdgeCosts* costs,
+                               const ReplanHeuristic& heuristic) {
+  width_ = width;
+  height_ = height;
+  start_ = last_ = start;
+  goal_ = goal;
+  goal_i_ = index(goal);
+  costs_ = costs;
+  h_ = heuristic;
+  km_ = 0.0;
+  const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  g_.assign(n, kInfinity);
+  rhs_.assign(n, kInfinity);
+  heap_pos_.assign(n, planners::search::kNotQueued);
+  open_.bind(&heap_pos_);
+  open_.clear();
+  rhs_[goal_i_] = 0.0;
+  open_.push(goal_i_, key(goal_i_));
+}
+
+void DStarLiteCore::seed(std::span<const double> seed_g) {
+  open_.clear();
+  km_ = 0.0;
+  last_ = start_;
+  std::copy(seed_g.begin(), seed_g.end(), g_.begin());
+  for (std::uint32_t i = 0; i < g_.size(); ++i) {
+    rhs_[i] = i == goal_i_ ? 0.0 : best_successor(i);
+    if (g_[i] != rhs_[i]) open_.push(i, key(i));
+  }
+}
+
+DStarKey DStarLiteCore::key(std::uint32_t s) const {
+  const double m = std::min(g_[s], rhs_[s]);
+  if (m == kInfinity) return {kInfinity, kInfinity};
+  const Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
+  return {m + h_(start_, c) + km_, m};
+}
+
+double DStarLiteCore::best_successor(std::uint32_t s) const {
+  const int x = static_cast<int>(s % static_cast<std::uint32_t>(width_));
+  const int y = static_cast<int>(s / static_cast<std::uint32_t>(width_));
+  double best = kInfinity;
+  for (const core::Step& step : kEightNeighbours) {
+    const int nx = x + step.dx, ny = y + step.dy;
+    if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+    const auto t = static_cast<std::uint32_t>(ny * width_ + nx);
+    best = std::min(best, costs_->enter(t, step.diagonal()) + g_[t]);
+  }
+  return best;
+}
+
+void DStarLiteCore::update_vertex(std::uint32_t s) {
+  if (g_[s] != rhs_[s]) open_.push_or_update(s, key(s));
+  else open_.remove(s);
+}
+
+namespace {
+
+// The loop test TopKey < CalculateKey(s_start), made robust to rounding. Keys whose first
+// components are equal in exact arithmetic (2.41 + 4.24 against 6.65, both 4 sqrt 2 + 1) can differ
+// in the last bit, and then the heap can order a cell with a larger second component before an
+// underconsistent one that D* Lite must still expand; stopping there leaves a stale, too low g on
+// the robot's path. So the search goes on while the top key's first component is within rounding
+// of the start's. In exact arithmetic any queued cell with k1 = k1(s_start) has k2 <= k2(s_start)
+// (h >= 0), so this expands nothing the exact test would not; expanding more is always safe.
+bool before_start(const DStarKey& top, const DStarKey& start) {
+  if (top < start) return true;
+  return std::isfinite(start.k1) && top.k1 <= start.k1 + 1e-9 * (1.0 + std::abs(start.k1));
+}
+
+}  // namespace
+
+void DStarLiteCore::compute_shortest_path() {
+  const std::uint32_t start_i = index(start_);
+  while (!open_.empty() && (before_start(open_.top_key(), key(start_i)) || rhs_[start_i] > g_[start_i])) {
+    const std::uint32_t u = open_.top().id;
+    const DStarKey k_old = open_.top_key();
+    const DStarKey k_new = key(u);
+    if (k_old < k_new) {
+      open_.push_or_update(u, k_new);
+      continue;
+    }
+    ++expanded_;
+    const int ux = static_cast<int>(u % static_cast<std::uint32_t>(width_));
+    const int uy = static_cast<int>(u / static_cast<std::uint32_t>(width_));
+    // Nothing can enter a blocked u, so no predecessor's rhs depends on g(u).
+    const bool enterable = costs_->straight(u) != kInfinity || costs_->diagonal(u) != kInfinity;
+    if (g_[u] > rhs_[u]) {
+      g_[u] = rhs_[u];
+      open_.remove(u);
+      if (!enterable) continue;
+      for (const core::Step& step : kEightNeighbours) {
+        const int nx = ux + step.dx, ny = uy + step.dy;
+        if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+        const auto s = static_cast<std::uint32_t>(ny * width_ + nx);
+        if (s == goal_i_) continue;
+        const double via = costs_->enter(u, step.diagonal()) + g_[u];
+        if (via < rhs_[s]) {
+          rhs_[s] = via;
+          update_vertex(s);
+        }
+      }
+    } else {
+      const double g_old = g_[u];
+      g_[u] = kInfinity;
+      if (enterable) {
+        for (const core::Step& step : kEightNeighbours) {
+          const int nx = ux + step.dx, ny = uy + step.dy;
+          if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+          const auto s = static_cast<std::uint32_t>(ny * width_ + nx);
+          if (s == goal_i_ || rhs_[s] != costs_->enter(u, step.diagonal()) + g_old) continue;
+          rhs_[s] = best_successor(s);
+          update_vertex(s);
+        }
+      }
+      update_vertex(u);
+    }
+  }
+}
+
+void DStarLiteCore::begin_cost_changes() {
+  km_ += h_(last_, start_);
+  last_ = start_;
+}
+
+void DStarLiteCore::cost_changed(std::uint32_t v, double old_straight, double old_diagonal) {
+  const int vx = static_cast<int>(v % static_cast<std::uint32_t>(width_));
+  const int vy = static_cast<int>(v / static_cast<std::uint32_t>(width_));
+  for (const core::Step& step : kEightNeighbours) {
+    const int nx = vx - step.dx, ny = vy - step.dy;  // u with u + step = v: the edge u -> v
+    if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+    const auto u = static_cast<std::uint32_t>(ny * width_ + nx);
+    if (u == goal_i_) continue;
+    const double c_old = step.diagonal() ? old_diagonal : old_straight;
+    const double c_new = costs_->enter(v, step.diagonal());
+    if (c_old == c_new) continue;
+    if (c_old > c_new) {
+      rhs_[u] = std::min(rhs_[u], c_new + g_[v]);
+    } else if (rhs_[u] == c_old + g_[v]) {
+      rhs_[u] = best_successor(u);
+    }
+    update_vertex(u);
+  }
+}
+
+void DStarLiteCore::set_heuristic(const ReplanHeuristic& heuristic) {
+  h_ = heuristic;
+  open_.rebuild([&](std::uint32_t s) { return key(s); });
+}
+
+double DStarLiteCore::start_cost() const {
+  const std::uint32_t s = index(start_);
+  if (s == goal_i_) return 0.0;
+  return best_successor(s);
+}
+
+std::optional<Cell> DStarLiteCore::best_move(Cell from) const {
+  double best = kInfinity;
+  std::optional<Cell> next;
+  for (const core::Step& step : kEightNeighbours) {
+    const Cell n{from.x + step.dx, from.y + step.dy};
+    if (n.x < 0 || n.y < 0 || n.x >= width_ || n.y >= height_) continue;
+    const std::uint32_t t = index(n);
+    const double c = costs_->enter(t, step.diagonal()) + g_[t];
+    if (c < best) {
+      best = c;
+      next = n;
+    }
+  }
+  return next;
+}
+
+std::vector<Cell> DStarLiteCore::path() const {
+  std::vector<Cell> cells{start_};
+  while (cells.back() != goal_) {
+    const auto next = best_move(cells.back());
+    if (!next || cells.size() > g_.size()) return {};
+    cells.push_back(*next);
+  }
+  return cells;
+}
+
+std::size_t DStarLiteCore::bytes() const noexcept {
+  return (g_.capacity() + rhs_.capacity()) * sizeof(double) + heap_pos_.capacity() * sizeof(std::int32_t) +
+         open_.capacity_bytes();
+}
+
+std::string DStarLiteCore::check_invariants(bool check_keys) const {
+  // IndexedHeap::valid reads positions through its own pointer, which is ours.
+  if (!open_.valid()) return "queue: heap order or position index broken";
+  for (std::uint32_t i = 0; i < g_.size(); ++i) {
+    const double expected = i == goal_i_ ? 0.0 : best_successor(i);
+    if (rhs_[i] != expected) {
+      return fmt::format("cell {}: rhs {} but min over successors of c + g is {}", i, rhs_[i], expected);
+    }
+    const bool queued = heap_pos_[i] >= 0;
+    if (queued != (g_[i] != rhs_[i])) {
+      return fmt::format("cell {}: g {} rhs {} but {}", i, g_[i], rhs_[i], queued ? "queued" : "not queued");
+    }
+    // Keys are sums in a different order from when they were stored: allow rounding.
+    const auto below = [](double now, double stored) { return now < stored - 1e-9 * (1.0 + std::abs(stored)); };
+    const auto close = [&](double now, double stored) { return !below(now, stored) && !below(stored, now); };
+    if (queued && check_keys &&
+        (below(key(i).k1, open_.key_of(i).k1) || (close(key(i).k1, open_.key_of(i).k1) && below(key(i).k2, open_.key_of(i).k2)))) {
+      const DStarKey k = open_.key_of(i), now = key(i);
+      return fmt::format("cell {}: queued key ({}, {}) above its current key ({}, {})", i, k.k1, k.k2, now.k1, now.k2);
+    }
+  }
+  return {};
+}
+
+}  // namespace urabench::replanning

@@ -1,0 +1,32 @@
+#pragma once
+// Parameter reading shared by the replanners (internal): the initial belief and the heuristic.
+#include <string>
+
+#include "urabench/core/error.hpp"
+#include "urabench/planners/params.hpp"
+#include "urabench/replanning/belief.hpp"
+#include "urabench/replanning/replan_heuristic.hpp"
+
+namespace urabench::replanning::detail {
+
+// Turn the names read by a ParamReader into values, with the planner's name in the message.
+inline void finish_belief(const std::string& planner, const std::string& name, BeliefSpec& spec) {
+  try {
+    spec.kind = parse_belief_kind(name);
+  } catch (const core::InputError& e) {
+    throw core::InputError(planner + ": " + e.what());
+  }
+  if (!(spec.threshold >= 0.0f && spec.threshold <= 1.0f)) {
+    throw core::InputError(planner + ": belief_threshold must be in [0, 1]");
+  }
+}
+
+inline ReplanHeuristic::Kind finish_heuristic(const std::string& planner, const std::string& name) {
+  try {
+    return parse_replan_heuristic(name);
+  } catch (const core::InputError& e) {
+    throw core::InputError(planner + ": " + e.what());
+  }
+}
+
+}  // namespace urabench::replanning::detail

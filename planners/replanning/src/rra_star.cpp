@@ -1,0 +1,138 @@
+#include "urabench/replanning/rra_star.hpp"
+
+#include "params_support.hpp"
+#include "urabench/core/neighbourhood.hpp"
+
+namespace urabench::replanning {
+
+using planners::search::kClosed;
+using planners::search::kNotQueued;
+
+nlohmann::json RraStarParams::to_json() const {
+  return {{"belief", to_string(belief.kind)}, {"belief_threshold", belief.threshold}, {"heuristic", to_string(heuristic)}};
+}
+
+RraStarParams RraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
+  RraStarParams p = *this;
+  std::string belief_name = to_string(p.belief.kind), heuristic_name = to_string(p.heuristic);
+  planners::ParamReader reader(overrides, planner);
+  reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold).read("heuristic", heuristic_name);
+  reader.finish();
+  detail::finish_belief(planner, belief_name, p.belief);
+  p.heuristic = detail::finish_heuristic(planner, heuristic_name);
+  return p;
+}
+
+RraStar::RraStar(RraStarParams params, std::string name) : name_(std::move(name)), params_(params) {}
+
+planners::search::FKey RraStar::key(std::uint32_t s) const {
+  const core::Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
+  const double h = h_(robot_, c);
+  return {g_[s] + h, h};
+}
+
+void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell goal) {
+  belief_ = &belief;
+  width_ = belief.width();
+  height_ = belief.height();
+  robot_ = start;
+  goal_ = goal;
+  h_ = ReplanHeuristic{.kind = params_.heuristic, .goal = goal};
+  expanded_ = 0;
+  costs_.build(belief, model_);
+  g_.assign(belief.size(), kInfinity);
+  heap_pos_.assign(belief.size(), kNotQueued);
+  tree_.reset(belief.size());
+  open_.bind(&heap_pos_);
+  open_.clear();
+  const std::uint32_t goal_i = index(goal);
+  g_[goal_i] = 0.0;
+  open_.push(goal_i, key(goal_i));
+  search();
+}
+
+void RraStar::search() {
+  const std::uint32_t r = index(robot_);
+  while (!open_.empty() && open_.top_key().f < g_[r]) {
+    const std::uint32_t p = open_.pop();
+    heap_pos_[p] = kClosed;
+    ++expanded_;
+    if (costs_.straight(p) == kInfinity && costs_.diagonal(p) == kInfinity) continue;  // nothing enters p
+    const int px = static_cast<int>(p % static_cast<std::uint32_t>(width_));
+    const int py = static_cast<int>(p / static_cast<std::uint32_t>(width_));
+    for (const core::Step& step : core::kEightNeighbours) {
+      const int nx = px + step.dx, ny = py + step.dy;
+      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+      const auto s = static_cast<std::uint32_t>(ny * width_ + nx);
+      const double gs = g_[p] + costs_.enter(p, step.diagonal());  // s -> p enters p
+      if (gs < g_[s]) {
+        g_[s] = gs;
+        tree_.set_parent(s, p);
+        if (heap_pos_[s] == kClosed) heap_pos_[s] = kNotQueued;  // reopened
+        open_.push_or_update(s, key(s));
+      }
+    }
+  }
+}
+
+void RraStar::reopen(std::uint32_t s) {
+  if (heap_pos_[s] != kClosed) return;
+  heap_pos_[s] = kNotQueued;
+  open_.push(s, key(s));
+}
+
+void RraStar::cut_below(std::uint32_t v) {
+  const std::size_t begin = removed_.size();
+  tree_.descendants(v, removed_);
+  for (std::size_t k = begin; k < removed_.size(); ++k) {
+    const std::uint32_t s = removed_[k];
+    open_.remove(s);
+    heap_pos_[s] = kNotQueued;
+    g_[s] = kInfinity;
+  }
+  for (std::size_t k = begin; k < removed_.size(); ++k) tree_.detach(removed_[k]);
+}
+
+void RraStar::update(std::span<const std::uint32_t> changed) {
+  if (changed.empty()) return;
+  removed_.clear();
+  for (const std::uint32_t v : changed) {
+    const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, model_, v);
+    const double new_straight = costs_.straight(v), new_diagonal = costs_.diagonal(v);
+    // Paths entering v got dearer: everything below v in the tree is no longer justified.
+    if (new_straight > old_straight || new_diagonal > old_diagonal) cut_below(v);
+    // Entering v got cheaper: v's expansion is out of date.
+    if (new_straight < old_straight || new_diagonal < old_diagonal) reopen(v);
+  }
+  // Closed cells next to the removed region expand again, so that the region is searched anew.
+  for (const std::uint32_t s : removed_) {
+    const int sx = static_cast<int>(s % static_cast<std::uint32_t>(width_));
+    const int sy = static_cast<int>(s / static_cast<std::uint32_t>(width_));
+    for (const core::Step& step : core::kEightNeighbours) {
+      const int nx = sx + step.dx, ny = sy + step.dy;
+      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+      reopen(static_cast<std::uint32_t>(ny * width_ + nx));
+    }
+  }
+  open_.rebuild([&](std::uint32_t s) { return key(s); });  // the robot moved: new heuristic target
+  search();
+}
+
+std::optional<core::Cell> RraStar::next_step() const {
+  const std::uint32_t r = index(robot_);
+  if (g_[r] == kInfinity || tree_.parent(r) == SearchTree::kNone) return std::nullopt;
+  const auto p = static_cast<std::uint32_t>(tree_.parent(r));
+  return core::Cell{static_cast<int>(p % static_cast<std::uint32_t>(width_)), static_cast<int>(p / static_cast<std::uint32_t>(width_))};
+}
+
+std::vector<core::Cell> RraStar::current_path() const {
+  std::vector<core::Cell> cells;
+  if (g_[index(robot_)] == kInfinity) return cells;
+  for (std::int32_t i = static_cast<std::int32_t>(index(robot_)); i != SearchTree::kNone; i = tree_.parent(static_cast<std::uint32_t>(i))) {
+    cells.push_back({i % width_, i / width_});
+    if (cells.size() > g_.size()) return {};
+  }
+  return cells;
+}
+
+}  // namespace urabench::replanning

@@ -1,0 +1,184 @@
+#include "urabench/planners/urastar.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "urabench/core/error.hpp"
+#include "urabench/core/neighbourhood.hpp"
+#include "urabench/planners/params.hpp"
+
+namespace urabench::planners {
+namespace {
+
+using search::FKey;
+
+// The URA* cost model and heuristic on one probability map.
+struct UraModel {
+  const float* m;
+  int width;
+  core::Cell goal;
+  UraStarParams params;
+
+  double cost(std::uint32_t to, double step_length) const {
+    return params.w_p * (1.0 - static_cast<double>(m[to])) + params.w_d * step_length;
+  }
+  double heuristic(std::uint32_t s) const {
+    const double dx = static_cast<int>(s % static_cast<std::uint32_t>(width)) - goal.x;
+    const double dy = static_cast<int>(s / static_cast<std::uint32_t>(width)) - goal.y;
+    return std::sqrt(dx * dx + dy * dy) - params.alpha * static_cast<double>(m[s]);
+  }
+  FKey key(double g, std::uint32_t s, double eps) const {
+    const double h = heuristic(s);
+    return {g + eps * h, h};
+  }
+};
+
+// ARA*'s ImprovePath: expands states in key order until key(goal) <= min key in OPEN. A state
+// improved after its expansion in this pass goes to INCONS instead of OPEN.
+void improve_path(search::AraWorkspace& ws, search::IndexedHeap<FKey>& open, const UraModel& model, int height,
+                  std::uint32_t goal, double eps, SearchStats& stats) {
+  search::GridWorkspace& c = ws.cells;
+  const double goal_h = model.heuristic(goal);
+  const auto width = static_cast<std::uint32_t>(model.width);
+  while (!open.empty()) {
+    const double goal_key = c.g_of(goal) + eps * goal_h;  // infinite until the goal is reached
+    if (!(open.top_key().f < goal_key)) break;
+    const std::uint32_t s = open.pop();
+    ws.close(s);
+    ++stats.expanded;
+    const int sx = static_cast<int>(s % width), sy = static_cast<int>(s / width);
+    const double gs = c.g[s];
+    for (const core::Step& step : core::kEightNeighbours) {
+      const int nx = sx + step.dx, ny = sy + step.dy;
+      if (nx < 0 || ny < 0 || nx >= model.width || ny >= height) continue;
+      const auto t = static_cast<std::uint32_t>(ny) * width + static_cast<std::uint32_t>(nx);
+      c.touch(t);
+      const double gt = gs + model.cost(t, step.length);
+      if (!(gt < c.g[t])) continue;
+      c.g[t] = gt;
+      c.parent[t] = static_cast<std::int32_t>(s);
+      ++stats.generated;
+      if (ws.closed(t)) ws.add_incons(t);
+      else open.push_or_update(t, model.key(gt, t, eps));
+    }
+  }
+}
+
+// Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.
+void prepare_next_pass(search::AraWorkspace& ws, search::IndexedHeap<FKey>& open, const UraModel& model,
+                       double eps) {
+  for (const std::uint32_t s : ws.incons) open.push(s, FKey{0.0, 0.0});  // real key set by rebuild
+  const search::GridWorkspace& c = ws.cells;
+  open.rebuild([&](std::uint32_t s) { return model.key(c.g[s], s, eps); });
+  ws.begin_pass();
+}
+
+// Traces the parent chain into `path` and returns its cost in the URA* model, summed along the
+// path (the chain can be cheaper than g(goal) when an ancestor improved later in the pass).
+double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, std::uint32_t goal,
+                       std::vector<Cell>& path) {
+  path.clear();
+  if (!ws.cells.touched(goal) || !std::isfinite(ws.cells.g[goal])) return std::numeric_limits<double>::infinity();
+  path = search::trace_path(ws.cells, goal, model.width);
+  double cost = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const bool diagonal = path[i].x != path[i - 1].x && path[i].y != path[i - 1].y;
+    const auto t = static_cast<std::uint32_t>(path[i].y * model.width + path[i].x);
+    cost += model.cost(t, diagonal ? core::kSqrt2 : 1.0);
+  }
+  return cost;
+}
+
+void check_probabilities(const core::ProbabilityGrid& m, std::string_view planner) {
+  const float* v = m.data();
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (!(v[i] >= 0.0f && v[i] <= 1.0f)) {
+      const Cell c = m.cell(i);
+      throw core::InputError(fmt::format("{}: M({}, {}) = {} is outside [0, 1]", planner, c.x, c.y, v[i]));
+    }
+  }
+}
+
+}  // namespace
+
+nlohmann::json UraStarParams::to_json() const {
+  return {{"alpha", alpha},   {"epsilon0", epsilon0},       {"epsilon_step", epsilon_step},
+          {"w_p", w_p},       {"w_d", w_d},                 {"corner_cutting", corner_cutting},
+          {"time_budget_s", time_budget_s}};
+}
+
+UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
+  UraStarParams p = *this;
+  ParamReader reader(overrides, planner);
+  reader.read("alpha", p.alpha).read("epsilon0", p.epsilon0).read("epsilon_step", p.epsilon_step)
+      .read("w_p", p.w_p).read("w_d", p.w_d).read("corner_cutting", p.corner_cutting)
+      .read("time_budget_s", p.time_budget_s);
+  reader.finish();
+  const auto fail = [&](const char* what) { throw core::InputError(planner + ": " + what); };
+  if (!std::isfinite(p.alpha)) fail("alpha must be a finite number");
+  if (!(p.epsilon0 >= 1.0) || !std::isfinite(p.epsilon0)) fail("epsilon0 must be >= 1");
+  if (!(p.epsilon_step > 0.0) || !std::isfinite(p.epsilon_step)) fail("epsilon_step must be > 0");
+  if (!(p.w_p >= 0.0) || !std::isfinite(p.w_p)) fail("w_p must be >= 0 (step costs may not be negative)");
+  if (!(p.w_d >= 0.0) || !std::isfinite(p.w_d)) fail("w_d must be >= 0 (step costs may not be negative)");
+  if (!(p.time_budget_s >= 0.0) || !std::isfinite(p.time_budget_s)) fail("time_budget_s must be >= 0");
+  return p;
+}
+
+std::vector<double> UraStarParams::epsilon_schedule() const {
+  std::vector<double> eps;
+  // eps0 - k * step rather than repeated subtraction, so 6.2 - 7 * 0.8 does not drift.
+  for (int k = 0;; ++k) {
+    const double e = epsilon0 - k * epsilon_step;
+    if (e <= 1.0 + 1e-12) break;
+    eps.push_back(e);
+  }
+  eps.push_back(1.0);
+  return eps;
+}
+
+UraStar::UraStar(std::string name, UraStarParams params) : name_(std::move(name)), params_(params) {}
+
+PlanResult UraStar::plan(const PlanningProblem& problem) {
+  validate_problem(problem);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const core::ProbabilityGrid& m = *problem.probability;
+  check_probabilities(m, name_);
+  const UraModel model{m.data(), m.width(), problem.goal, params_};
+  const auto start = static_cast<std::uint32_t>(m.index(problem.start));
+  const auto goal = static_cast<std::uint32_t>(m.index(problem.goal));
+  const std::vector<double> schedule = params_.epsilon_schedule();
+
+  ws_.begin(m.size());
+  open_.bind(&ws_.cells.heap_pos);
+  open_.clear();
+  ws_.begin_pass();
+  ws_.cells.touch(start);
+  ws_.cells.g[start] = 0.0;
+  open_.push(start, model.key(0.0, start, schedule.front()));
+
+  PlanResult result;
+  result.stats.generated = 1;
+  for (std::size_t k = 0; k < schedule.size(); ++k) {
+    if (k > 0) prepare_next_pass(ws_, open_, model, schedule[k]);
+    improve_path(ws_, open_, model, m.height(), goal, schedule[k], result.stats);
+    // Publish the better of this pass's path and the best so far, so passes' costs never rise.
+    const double cost = trace_with_cost(ws_, model, goal, pass_path_);
+    if (cost < result.cost) {
+      result.cost = cost;
+      result.path = pass_path_;
+    }
+    if (k == 0) result.first_path = pass_path_;
+    result.passes.push_back({schedule[k], result.cost, result.stats.expanded, elapsed()});
+    if (params_.time_budget_s > 0.0 && result.passes.back().seconds >= params_.time_budget_s) break;
+  }
+  result.reached_goal = !result.path.empty();
+  if (!result.reached_goal) result.failure = "goal not reached (empty grid?)";
+  result.stats.seconds = elapsed();
+  result.stats.workspace_bytes = ws_.bytes() + open_.capacity_bytes();
+  return result;
+}
+
+}  // namespace urabench::planners

@@ -1,0 +1,161 @@
+// Probability sources: the simulated model's calibration and determinism, the files source round
+// trip, the ground-truth source, the model registry, and config errors.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <future>
+
+#include "shared_data.hpp"
+#include "urabench/core/error.hpp"
+#include "urabench/core/map_io.hpp"
+#include "urabench/core/npy.hpp"
+#include "urabench/datasets/probability_source.hpp"
+#include "urabench/datasets/scene.hpp"
+#include "urabench/datasets/simulated_source.hpp"
+#include "urabench/datasets/synthetic.hpp"
+
+namespace {
+
+namespace ds = urabench::datasets;
+using nlohmann::json;
+using ::testing::HasSubstr;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const urabench::core::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// MRD test labels when the shared samples are here (the paper's data), else synthetic scenes.
+std::vector<ds::ImageRecord> calibration_records() {
+  if (const auto root = urabench::testing::shared_datasets()) {
+    auto records = ds::list_split("mrd", "test", *root);
+    std::vector<ds::ImageRecord> every_fourth;
+    for (std::size_t i = 0; i < records.size(); i += 4) every_fourth.push_back(records[i]);
+    return every_fourth;
+  }
+  return ds::list_synthetic(8);
+}
+
+TEST(SimulatedSource, AchievesTheTargetRecallAndIouAtThreshold05) {
+  const ds::PerceptionErrorModel model;  // defaults: the paper's ensembles
+  double recall = 0, iou = 0;
+  const auto records = calibration_records();
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const auto truth = ds::load_ground_truth(records[i], 600, 600);
+    const auto p = ds::simulate_perception(truth, model, 100 + i);
+    const auto s = ds::score_prediction(p, truth);
+    EXPECT_NEAR(s.recall, model.recall, 0.05) << records[i].stem;
+    EXPECT_NEAR(s.mean_iou, model.iou, 0.05) << records[i].stem;
+    EXPECT_LT(s.iou_traversable, s.recall);
+    recall += s.recall / static_cast<double>(records.size());
+    iou += s.mean_iou / static_cast<double>(records.size());
+  }
+  EXPECT_NEAR(recall, model.recall, 0.02);
+  EXPECT_NEAR(iou, model.iou, 0.02);
+}
+
+TEST(SimulatedSource, OtherTargetsAreHitToo) {
+  const auto truth = ds::load_ground_truth(ds::list_synthetic(1).front(), 600, 600);
+  for (const auto& [r, i] : {std::pair{0.35, 0.55}, std::pair{0.8, 0.7}}) {
+    ds::PerceptionErrorModel m;
+    m.recall = r;
+    m.iou = i;
+    const auto s = ds::score_prediction(ds::simulate_perception(truth, m, 5), truth);
+    EXPECT_NEAR(s.recall, r, 0.04);
+    EXPECT_NEAR(s.mean_iou, i, 0.04);
+  }
+}
+
+TEST(SimulatedSource, DeterministicInRangeAndThreadSafe) {
+  const auto truth = ds::load_ground_truth(ds::list_synthetic(3)[2], 300, 300);
+  const ds::PerceptionErrorModel m;
+  const auto a = ds::simulate_perception(truth, m, 42);
+  EXPECT_EQ(a, ds::simulate_perception(truth, m, 42));
+  EXPECT_NE(a, ds::simulate_perception(truth, m, 43));
+  for (float v : a.values()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
+  const auto source = ds::make_probability_source({{"type", "simulated"}});
+  const auto record = ds::list_synthetic(3)[2];
+  const auto reference = source->load(record, 300, 300, 42);
+  EXPECT_EQ(reference.probability, a);
+  EXPECT_EQ(reference.ground_truth, truth);
+  EXPECT_THAT(reference.source, HasSubstr("simulated(recall=0.55"));
+  std::vector<std::future<ds::SceneMaps>> futures;
+  for (int t = 0; t < 4; ++t) futures.push_back(std::async(std::launch::async, [&] { return source->load(record, 300, 300, 42); }));
+  for (auto& f : futures) EXPECT_EQ(f.get().probability, reference.probability);
+}
+
+TEST(SimulatedSource, ConfigIsValidated) {
+  EXPECT_EQ(ds::make_probability_source({{"type", "simulated"}, {"recall", 0.6}})->parameters()["recall"], 0.6);
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"recal", 0.6}}); }),
+              HasSubstr("unknown key 'recal'"));
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"recall", 1.5}}); }),
+              HasSubstr("'recall' must be in [0, 1]"));
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"noise", "x"}}); }),
+              HasSubstr("'noise' expected a number"));
+}
+
+TEST(FilesSource, NpyAndPngMapsRoundTrip) {
+  urabench::testing::TempDir dir("files_source");
+  const auto records = ds::list_synthetic(2);
+  urabench::core::ProbabilityGrid m(600, 600);
+  for (std::size_t i = 0; i < m.size(); ++i) m.at(i) = static_cast<float>((i * 7919) % 1000) / 999.0f;
+  urabench::core::write_npy(dir.path() / "synthetic-000.npy", m);
+  urabench::core::write_probability_png16(dir.path() / "synthetic-001.png", m);
+  const auto source = ds::make_probability_source({{"type", "files"}, {"dir", dir.path().string()}});
+  EXPECT_EQ(source->name(), "files");
+  const auto from_npy = source->load(records[0], 600, 600, 0);
+  EXPECT_EQ(from_npy.probability, m);
+  EXPECT_EQ(from_npy.ground_truth, ds::load_ground_truth(records[0], 600, 600));
+  EXPECT_THAT(from_npy.source, HasSubstr("synthetic-000.npy"));
+  const auto from_png = source->load(records[1], 600, 600, 0);
+  for (std::size_t i = 0; i < m.size(); ++i) ASSERT_NEAR(from_png.probability.at(i), m.at(i), 1.0 / 65535.0);
+  const auto smaller = source->load(records[0], 300, 300, 0);
+  EXPECT_EQ(smaller.probability, urabench::core::resample_probability(m, 300, 300));
+  EXPECT_THAT(error_of([&] { source->load(ds::list_synthetic(3)[2], 600, 600, 0); }),
+              HasSubstr("no map for image 'synthetic-002'"));
+  urabench::core::write_npy(dir.path() / "synthetic-002.npy", urabench::core::ProbabilityGrid(600, 300, 0.5f));
+  EXPECT_THAT(error_of([&] { source->load(ds::list_synthetic(3)[2], 600, 600, 0); }), HasSubstr("aspect ratios differ"));
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "files"}}); }), HasSubstr("'dir'"));
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "files"}, {"dir", "/nonexistent/x"}}); }),
+              HasSubstr("not a directory"));
+}
+
+TEST(GroundTruthSource, MapIsTheMask) {
+  const auto source = ds::make_probability_source({{"type", "ground-truth"}});
+  const auto record = ds::list_synthetic(1).front();
+  const auto maps = source->load(record, 200, 200, 0);
+  for (std::size_t i = 0; i < maps.ground_truth.size(); ++i) {
+    ASSERT_EQ(maps.probability.at(i), maps.ground_truth.at(i) ? 1.0f : 0.0f);
+  }
+  EXPECT_EQ(maps.source, "ground-truth");
+}
+
+class FakeModel final : public ds::ProbabilitySource {
+ public:
+  std::string name() const override { return "model"; }
+  json parameters() const override { return {{"fake", true}}; }
+  ds::SceneMaps load(const ds::ImageRecord&, int w, int h, std::uint64_t) const override {
+    return {urabench::core::ProbabilityGrid(w, h, 0.25f), urabench::core::BinaryGrid(w, h, 0), "model:fake"};
+  }
+};
+
+TEST(ProbabilitySourceRegistry, ModelNeedsARegisteredModule) {
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "model"}}); }),
+              HasSubstr("this build has no segmentation module (configure with URABENCH_WITH_TORCH=ON)"));
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "magic"}}); }),
+              HasSubstr("unknown probability source type 'magic' (known: files, ground-truth, simulated"));
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"kind", "model"}}); }), HasSubstr("expected {\"type\""));
+  EXPECT_THROW(ds::register_probability_source("files", nullptr), std::logic_error);
+  ds::register_probability_source("model", [](const json&) { return std::make_unique<FakeModel>(); });
+  const auto model = ds::make_probability_source({{"type", "model"}, {"checkpoint", "x.pt"}});
+  EXPECT_EQ(model->name(), "model");
+  EXPECT_EQ(model->load(ds::list_synthetic(1).front(), 10, 10, 0).source, "model:fake");
+  const auto types = ds::probability_source_types();
+  EXPECT_NE(std::find(types.begin(), types.end(), "model"), types.end());
+}
+
+}  // namespace
