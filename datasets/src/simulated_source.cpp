@@ -63,6 +63,26 @@ void flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, 
   }
 }
 
+// Moves up to `target` traversable cells to the predicted background, those nearest the edge of
+// the traversable class first (random order among equal distances): thinner roads, same network.
+void thin_edges(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, std::size_t target, SplitMix64& rng) {
+  if (target == 0) return;
+  cv::Mat inside(truth.height(), truth.width(), CV_8U), distance;
+  for (int y = 0; y < truth.height(); ++y) {
+    for (int x = 0; x < truth.width(); ++x) inside.at<std::uint8_t>(y, x) = truth[{x, y}] ? 255 : 0;
+  }
+  cv::distanceTransform(inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::vector<std::pair<float, std::size_t>> order;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth.at(i) && pred[i]) {
+      const core::Cell c = truth.cell(i);
+      order.push_back({distance.at<float>(c.y, c.x) + static_cast<float>(rng.uniform(0.0, 0.5)), i});
+    }
+  }
+  std::sort(order.begin(), order.end());
+  for (std::size_t k = 0; k < std::min(target, order.size()); ++k) pred[order[k].second] = 0;
+}
+
 // The false-positive count at which the mean IoU falls to the target (it falls monotonically).
 std::size_t false_positives_for(double target, double tp, double fn, double background) {
   const auto iou_at = [&](double fp) { return mean_iou({tp, fn, fp, background - fp}); };
@@ -122,12 +142,13 @@ cv::Mat noise_field(int w, int h, const PerceptionErrorModel& m, SplitMix64& rng
 
 PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   const std::string what = "probability source 'simulated'";
-  detail::require_known_keys(config, {"recall", "iou", "miss_radius", "false_radius", "boundary_blur", "confidence",
+  detail::require_known_keys(config, {"recall", "iou", "thin_fraction", "miss_radius", "false_radius", "boundary_blur", "confidence",
                                       "noise", "noise_scale", "calibration_passes"},
                              what);
   PerceptionErrorModel m;
   detail::read_number(config, "recall", m.recall, what);
   detail::read_number(config, "iou", m.iou, what);
+  detail::read_number(config, "thin_fraction", m.thin_fraction, what);
   detail::read_number(config, "miss_radius", m.miss_radius, what);
   detail::read_number(config, "false_radius", m.false_radius, what);
   detail::read_number(config, "boundary_blur", m.boundary_blur, what);
@@ -140,6 +161,7 @@ PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   };
   require(m.recall >= 0.0 && m.recall <= 1.0, "recall", "in [0, 1]");
   require(m.iou >= 0.0 && m.iou <= 1.0, "iou", "in [0, 1]");
+  require(m.thin_fraction >= 0.0 && m.thin_fraction <= 1.0, "thin_fraction", "in [0, 1]");
   require(m.miss_radius > 0.0 && m.miss_radius <= 1000.0, "miss_radius", "in (0, 1000] cells");
   require(m.false_radius > 0.0 && m.false_radius <= 1000.0, "false_radius", "in (0, 1000] cells");
   require(m.boundary_blur >= 0.0 && m.boundary_blur <= 1000.0, "boundary_blur", "in [0, 1000] cells");
@@ -152,7 +174,7 @@ PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
 
 nlohmann::json to_json(const PerceptionErrorModel& m) {
   return {{"recall", m.recall},         {"iou", m.iou},
-          {"miss_radius", m.miss_radius}, {"false_radius", m.false_radius},
+          {"thin_fraction", m.thin_fraction}, {"miss_radius", m.miss_radius}, {"false_radius", m.false_radius},
           {"boundary_blur", m.boundary_blur}, {"confidence", m.confidence},
           {"noise", m.noise},           {"noise_scale", m.noise_scale},
           {"calibration_passes", m.calibration_passes}};
@@ -190,10 +212,13 @@ core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const P
   core::ProbabilityGrid out;
   for (int pass = 0; pass <= model.calibration_passes; ++pass) {
     // The same streams every pass: a pass differs from the last only by its amounts.
-    SplitMix64 miss_rng(detail::mix_seed(seed, 1)), false_rng(detail::mix_seed(seed, 2));
+    SplitMix64 miss_rng(detail::mix_seed(seed, 1)), false_rng(detail::mix_seed(seed, 2)),
+        thin_rng(detail::mix_seed(seed, 4));
     std::vector<std::uint8_t> pred(truth.values().begin(), truth.values().end());
     const auto missed = static_cast<std::size_t>(std::lround((1.0 - recall) * positives));
-    flip_discs(pred, truth, traversable, missed, model.miss_radius, 1, miss_rng);
+    const auto thinned = static_cast<std::size_t>(std::lround(model.thin_fraction * static_cast<double>(missed)));
+    flip_discs(pred, truth, traversable, missed - thinned, model.miss_radius, 1, miss_rng);
+    thin_edges(pred, truth, thinned, thin_rng);
     if (!traversable.empty()) {
       const double tp = positives - static_cast<double>(missed);
       const std::size_t fp = false_positives_for(iou, tp, static_cast<double>(missed), static_cast<double>(background.size()));

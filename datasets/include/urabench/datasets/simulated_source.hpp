@@ -1,7 +1,9 @@
 #pragma once
 // The `simulated` probability source: a seeded perception-error model applied to the ground truth,
 // standing in for a segmentation network when none is trained. Errors, in the order applied:
-//  1. missed segments: discs of the traversable class are dropped (roads cut, as in the paper's Fig. 1);
+//  1. misses: a share `thin_fraction` of the missed cells thins the traversable class from its edges
+//     inwards (a network under-predicts road width but keeps most of the network connected), the rest
+//     drops discs of it (roads cut, as in the paper's Fig. 1);
 //  2. false positives: discs of the non-traversable class are added;
 //  3. boundary blur: confidence |M - 0.5| ramps up over `boundary_blur` cells from each predicted edge;
 //  4. noise: spatially correlated Gaussian noise, then clamping to [0, 1].
@@ -21,6 +23,7 @@ namespace urabench::datasets {
 struct PerceptionErrorModel {
   double recall = 0.55;         // target recall of the traversable class at M >= 0.5
   double iou = 0.65;            // target mean IoU (traversable, background) at M >= 0.5
+  double thin_fraction = 0.0;   // share of the missed cells taken from road edges rather than discs
   double miss_radius = 10.0;    // mean radius (cells) of a missed disc
   double false_radius = 6.0;    // mean radius (cells) of a false-positive disc
   double boundary_blur = 3.0;   // cells over which confidence ramps up from a predicted edge
