@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <opencv2/imgproc.hpp>
 
 #include "shared_data.hpp"
 #include "urabench/core/error.hpp"
@@ -56,6 +57,28 @@ TEST(SimulatedSource, AchievesTheTargetRecallAndIouAtThreshold05) {
   }
   EXPECT_NEAR(recall, model.recall, 0.02);
   EXPECT_NEAR(iou, model.iou, 0.02);
+}
+
+// Thinning road edges instead of cutting discs hits the same targets and leaves the predicted road
+// network in fewer pieces.
+TEST(SimulatedSource, EdgeThinningKeepsTargetsAndConnectivity) {
+  const auto truth = ds::load_ground_truth(ds::list_synthetic(1).front(), 600, 600);
+  const auto pieces = [&](const urabench::core::ProbabilityGrid& p) {
+    cv::Mat bin(p.height(), p.width(), CV_8U), labels;
+    for (int y = 0; y < p.height(); ++y) {
+      for (int x = 0; x < p.width(); ++x) bin.at<std::uint8_t>(y, x) = p[{x, y}] >= 0.5f ? 255 : 0;
+    }
+    return cv::connectedComponents(bin, labels, 8);
+  };
+  ds::PerceptionErrorModel discs, thin;
+  thin.thin_fraction = 0.9;
+  const auto pd = ds::simulate_perception(truth, discs, 9), pt = ds::simulate_perception(truth, thin, 9);
+  const auto st = ds::score_prediction(pt, truth);
+  EXPECT_NEAR(st.recall, thin.recall, 0.05);
+  EXPECT_NEAR(st.mean_iou, thin.iou, 0.05);
+  EXPECT_LT(pieces(pt), pieces(pd));
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"thin_fraction", 1.5}}); }),
+              HasSubstr("thin_fraction"));
 }
 
 TEST(SimulatedSource, OtherTargetsAreHitToo) {
