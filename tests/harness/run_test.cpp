@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <set>
 
 #include "support/run_cli.hpp"
@@ -169,6 +170,39 @@ TEST_F(RunCommand, BadConfigsNameTheFileAndTheField) {
   r = run_urabench("run --quiet --shard 2/2 --config " + quick());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("--shard"), std::string::npos) << r.out;
+}
+
+// A corrupt mask and a mask of another aspect ratio become error records naming the file; the
+// good image's cases still run, and the exit status says that errors happened.
+TEST_F(RunCommand, BadImagesAreRecordedAsErrorsAndTheRunGoesOn) {
+  const fs::path set = dir_ / "data" / "bad-set";
+  fs::create_directories(set / "images");
+  fs::create_directories(set / "masks");
+  cv::Mat image(64, 64, CV_8UC3, cv::Scalar(90, 120, 80)), mask(64, 64, CV_8U, cv::Scalar(255));
+  for (const char* stem : {"good", "corrupt", "wide"}) cv::imwrite((set / "images" / (std::string(stem) + ".png")).string(), image);
+  cv::imwrite((set / "masks" / "good.png").string(), mask);
+  std::ofstream(set / "masks" / "corrupt.png") << "not a png at all";
+  cv::imwrite((set / "masks" / "wide.png").string(), cv::Mat(32, 64, CV_8U, cv::Scalar(255)));
+  std::ofstream csv(dir_ / "problems.csv");
+  csv << "dataset,split,image,problem,start_x,start_y,goal_x,goal_y,grid_width,grid_height,snap_distance\n";
+  for (const char* stem : {"good", "corrupt", "wide"}) csv << "bad-set,test," << stem << ",0,2,2,60,60,64,64,0\n";
+  csv.close();
+  std::ofstream(dir_ / "bad.toml") << "grid = 64\n[[datasets]]\nname = \"bad-set\"\nproblems = \""
+                                   << (dir_ / "problems.csv").string() << "\"\n[[planners]]\nname = \"astar\"\n";
+  const auto r = run_urabench("run --quiet --data " + (dir_ / "data").string() + " --config " +
+                              (dir_ / "bad.toml").string() + " --out " + (dir_ / "bad").string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("2 case(s) could not run"), std::string::npos) << r.out;
+  std::map<std::string, Record> by_image;
+  for (const Record& rec : records("bad")) by_image[rec.image] = rec;
+  ASSERT_EQ(by_image.size(), 3u);
+  EXPECT_TRUE(by_image["good"].error.empty()) << by_image["good"].error;
+  EXPECT_TRUE(by_image["good"].reached_goal);
+  EXPECT_NE(by_image["corrupt"].error.find("corrupt.png"), std::string::npos) << by_image["corrupt"].error;
+  EXPECT_NE(by_image["wide"].error.find("aspect"), std::string::npos) << by_image["wide"].error;
+  std::ifstream table(dir_ / "bad" / "table_static.md");
+  const std::string md((std::istreambuf_iterator<char>(table)), {});
+  EXPECT_NE(md.find("(+2 errors)"), std::string::npos) << md;
 }
 
 TEST_F(RunCommand, RealMrdSamplesProduceCheckedRecords) {
