@@ -16,6 +16,7 @@ option(URABENCH_WITH_OMPL "Build the OMPL RRT* baseline planner when OMPL is fou
 option(URABENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(URABENCH_BUILD_BENCH "Build the Google Benchmark binary" ON)
 option(URABENCH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(URABENCH_FUZZ "Build the libFuzzer targets under fuzz/ (clang; the `fuzz` preset)" OFF)
 
 include(cmake/Warnings.cmake)
 
@@ -41,6 +42,9 @@ if(URABENCH_WITH_TORCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segmentation/CMake
   add_subdirectory(segmentation)
 endif()
 add_subdirectory(harness)
+if(URABENCH_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(URABENCH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

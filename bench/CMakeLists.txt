@@ -1,2 +1,6 @@
-add_executable(urabench_bench bench_main.cpp heap_bench.cpp planner_bench.cpp replanning_bench.cpp)
-target_link_libraries(urabench_bench PRIVATE urabench::planners urabench::replanning benchmark::benchmark urabench::warnings)
+add_executable(urabench_bench bench_main.cpp reference_bench.cpp queue_bench.cpp heuristic_bench.cpp planner_bench.cpp scaling_bench.cpp
+               replanning_bench.cpp)
+target_link_libraries(urabench_bench PRIVATE urabench::planners urabench::replanning urabench::datasets benchmark::benchmark
+                      urabench::warnings)
+# The planner benchmarks read the committed problem files under datasets/problems/.
+target_compile_definitions(urabench_bench PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

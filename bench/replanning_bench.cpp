@@ -3,6 +3,7 @@
 // seeded blobs added (obstacles the prediction missed) and removed (false alarms), so the
 // replanners meet surprises both ways. Counters: median single repair, expansions per second
 // during repairs, and the run's own counters. Run with --benchmark_repetitions=5 for medians.
+// The urdstar_* variants compare URD*'s heuristics and its bound on re-expansions.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -36,10 +37,10 @@ core::BinaryGrid ground_truth_for(const core::ProbabilityGrid& prediction, std::
   return truth;
 }
 
-void BM_ReplannerTraverse(benchmark::State& state, const char* name) {
+void BM_ReplannerTraverse(benchmark::State& state, const char* name, const char* overrides = "{}") {
   static const core::ProbabilityGrid prediction = bench::blob_map(600, 7);
   static const core::BinaryGrid truth = ground_truth_for(prediction, 11);
-  auto planner = replanning::make_replanner(name);
+  auto planner = replanning::make_replanner(name, nlohmann::json::parse(overrides));
   const replanning::ReplanningProblem problem{&prediction, &truth, {5, 5}, {594, 590}};
   replanning::SimulationOptions options;
   options.keep_replan_times = true;
@@ -70,5 +71,9 @@ void BM_ReplannerTraverse(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(BM_ReplannerTraverse, dstarlite, "dstarlite")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReplannerTraverse, rrastar, "rrastar")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReplannerTraverse, urdstar, "urdstar")->Unit(benchmark::kMillisecond);
+// URD* with the other heuristics, and with plain D* Lite re-expansions (before the AD* bound).
+BENCHMARK_CAPTURE(BM_ReplannerTraverse, urdstar_authors, "urdstar", R"({"heuristic": "authors"})")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplannerTraverse, urdstar_euclidean, "urdstar", R"({"heuristic": "euclidean"})")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReplannerTraverse, urdstar_unbounded, "urdstar", R"({"bounded_reexpansion": false})")->Unit(benchmark::kMillisecond);
 
 }  // namespace

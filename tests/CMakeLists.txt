@@ -14,7 +14,7 @@ function(urabench_test name)
 endfunction()
 
 # One folder per area, mirroring the source tree; each has its own CMakeLists.txt.
-foreach(area core planners replanning analysis datasets harness segmentation)
+foreach(area core planners replanning analysis datasets harness segmentation reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -19,13 +20,24 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
+// OpenCV refuses to decode images above this many pixels (its default, 2^30, unless overridden).
+std::string opencv_pixel_limit() {
+  const char* v = std::getenv("OPENCV_IO_MAX_IMAGE_PIXELS");
+  return v != nullptr ? std::string(v) : std::string("2^30");
+}
+
 cv::Mat read_image(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: no such file", path.string()));
   cv::Mat m;
   try {
     m = cv::imread(path.string(), cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
   } catch (const cv::Exception& e) {
-    throw InputError(fmt::format("{}: cannot decode image ({})", path.string(), e.what()));
+    if (e.err.find("CV_IO_MAX_IMAGE_PIXELS") != std::string::npos) {
+      throw InputError(fmt::format("{}: image too large: its header declares more pixels than OpenCV's limit of {} "
+                                   "(raise it with the environment variable OPENCV_IO_MAX_IMAGE_PIXELS)",
+                                   path.string(), opencv_pixel_limit()));
+    }
+    throw InputError(fmt::format("{}: cannot decode image ({})", path.string(), e.err));
   }
   if (m.empty()) throw InputError(fmt::format("{}: cannot decode image (unreadable, truncated or unsupported format)", path.string()));
   if (m.rows == 0 || m.cols == 0) throw InputError(fmt::format("{}: image has zero size", path.string()));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -35,6 +36,14 @@ T get(const json& j, const std::string& key, const T& fallback, const std::strin
                   : std::is_same_v<T, std::string> ? v.is_string()
                                                    : true;
   if (!ok) throw InputError(fmt::format("{}: key '{}' has the wrong type ({})", where, key, v.dump()));
+  if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    // nlohmann's get<int> would wrap a large value silently.
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())
+                          : v.get<std::int64_t>() >= std::numeric_limits<T>::min() &&
+                                v.get<std::int64_t>() <= std::numeric_limits<T>::max();
+    if (!fits) throw InputError(fmt::format("{}: key '{}' = {} is out of range", where, key, v.dump()));
+  }
   return v.get<T>();
 }
 
@@ -142,7 +151,8 @@ Experiment load_experiment(const std::filesystem::path& file) {
       const toml::table t = toml::parse_file(file.string());
       std::ostringstream ss;
       ss << toml::json_formatter{t};
-      j = json::parse(ss.str());
+      j = json::parse(ss.str(), nullptr, false);
+      if (j.is_discarded()) throw InputError(fmt::format("{}: holds a value that JSON cannot represent", file.string()));
     } catch (const toml::parse_error& err) {
       const auto& at = err.source().begin;
       throw InputError(fmt::format("{}:{}:{}: {}", file.string(), at.line, at.column, err.description()));

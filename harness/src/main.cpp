@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   urabench::harness::add_run_command(app, exit_code);
   urabench::harness::add_synth_command(app, exit_code);
   urabench::harness::add_problems_command(app, exit_code);
+  urabench::harness::add_figures_command(app, exit_code);
+  urabench::harness::add_compare_command(app, exit_code);
 #ifdef URABENCH_HAVE_TORCH
   urabench::harness::add_segment_command(app, exit_code);
 #else

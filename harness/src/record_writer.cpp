@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
 
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
@@ -20,6 +21,20 @@ std::string csv_text(const std::vector<analysis::Record>& records) {
   std::string text = analysis::csv_header() + "\n";
   for (const auto& r : records) text += analysis::to_csv_row(r) + "\n";
   return text;
+}
+// A kill can leave a path whose record was never written, or half a line; appending after it
+// would corrupt the next line. Keeps one complete line per finished record.
+void keep_finished_paths(const fs::path& file, const std::set<std::string>& done) {
+  std::ifstream in(file);
+  std::set<std::string> kept;
+  std::string text, line;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("key") || !j["key"].is_string()) continue;
+    const std::string key = j["key"].get<std::string>();
+    if (done.contains(key) && kept.insert(key).second) text += line + "\n";
+  }
+  analysis::write_file_atomic(file, text);
 }
 }  // namespace
 
@@ -44,6 +59,7 @@ RecordWriter::RecordWriter(const fs::path& dir, bool resume, bool save_paths) : 
   csv_.open(dir_ / "records.csv", std::ios::app);
   if (!jsonl_ || !csv_) throw core::InputError(fmt::format("{}: cannot open records for writing", dir_.string()));
   if (save_paths_) {
+    if (resume && fs::exists(dir_ / "paths.jsonl")) keep_finished_paths(dir_ / "paths.jsonl", done_);
     paths_.open(dir_ / "paths.jsonl", resume ? std::ios::app : std::ios::trunc);
     if (!paths_) throw core::InputError(fmt::format("{}: cannot open paths.jsonl", dir_.string()));
   }

@@ -6,8 +6,12 @@
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for_each.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <charconv>
+#include <fstream>
+#include <limits>
 #include <map>
 
 #include "urabench/analysis/metrics.hpp"
@@ -71,6 +75,39 @@ std::uint64_t case_seed(std::uint64_t run_seed, const std::string& a, const std:
   return h ^ (h >> 31);
 }
 
+std::uint64_t estimate_run_bytes(std::uint64_t cells, std::size_t planners, int threads) {
+  const long double per_worker = static_cast<long double>(cells) * (kWorkspaceBytesPerCell * planners + kMapBytesPerCell);
+  const long double total = per_worker * std::max(threads, 1);
+  constexpr auto kMax = std::numeric_limits<std::uint64_t>::max();
+  return total >= static_cast<long double>(kMax) ? kMax : static_cast<std::uint64_t>(total);
+}
+
+std::uint64_t available_memory_bytes() {
+  // MemAvailable counts reclaimable page cache; _SC_AVPHYS_PAGES (free pages only) is the fallback.
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::uint64_t kib = 0;
+  while (meminfo >> key >> kib) {
+    if (key == "MemAvailable:") return kib * 1024;
+    meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  const long pages = ::sysconf(_SC_AVPHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) : 0;
+}
+
+void check_run_memory(int grid_width, int grid_height, std::size_t planners, int threads, std::uint64_t available) {
+  const std::uint64_t cells = static_cast<std::uint64_t>(grid_width) * static_cast<std::uint64_t>(grid_height);
+  const std::uint64_t need = estimate_run_bytes(cells, planners, threads);
+  if (available == 0 || need <= available) return;  // 0: unknown, do not guess
+  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+  throw InputError(fmt::format(
+      "a {}x{} grid with {} planner(s) on {} thread(s) needs about {:.1f} GiB ({} B/cell per planner workspace + {} "
+      "B/cell of maps, per thread) but only {:.1f} GiB are available; use fewer --threads, fewer planners or a "
+      "smaller grid",
+      grid_width, grid_height, planners, threads, need / kGiB, kWorkspaceBytesPerCell, kMapBytesPerCell,
+      available / kGiB));
+}
+
 RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   RunSummary summary;
@@ -127,6 +164,22 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
     }
   }
 
+  // Fail before writing anything when the largest grid cannot fit (instead of being killed later).
+  const auto largest = std::max_element(images.begin(), images.end(), [](const ImageWork& a, const ImageWork& b) {
+    const auto cells = [](const ImageWork& w) {
+      std::uint64_t m = 0;
+      for (const auto& p : w.problems) m = std::max(m, static_cast<std::uint64_t>(p.grid_width) * p.grid_height);
+      return m;
+    };
+    return cells(a) < cells(b);
+  });
+  if (largest != images.end()) {
+    const auto big = std::max_element(largest->problems.begin(), largest->problems.end(), [](const auto& a, const auto& b) {
+      return static_cast<std::uint64_t>(a.grid_width) * a.grid_height < static_cast<std::uint64_t>(b.grid_width) * b.grid_height;
+    });
+    check_run_memory(big->grid_width, big->grid_height, blueprints.size(), threads, available_memory_bytes());
+  }
+
   RecordWriter writer(options.out, options.resume, options.save_paths);
   nlohmann::json manifest = build_manifest_base(e.as_json, threads);
   manifest["shard"] = {options.shard_index, options.shard_count};
@@ -150,8 +203,18 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
 
   Progress progress(summary.cases - summary.resumed, options.progress);
   tbb::enumerable_thread_specific<PlannerSet> planner_sets([&] { return PlannerSet(blueprints); });
-  std::atomic<std::size_t> ran{0};
+  std::atomic<std::size_t> ran{0}, not_run{0};
+  const auto run_start = std::chrono::steady_clock::now();
+  // With a time budget, cases that have not started when it is spent are left for --resume.
+  const bool budgeted = options.time_budget_seconds > 0;
+  const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(budgeted ? std::min(options.time_budget_seconds, 1e9) : 0.0));
+  const auto budget_spent = [&] { return budgeted && std::chrono::steady_clock::now() >= deadline; };
   tbb::parallel_for_each(work.begin(), work.end(), [&](ImageWork* w) {
+    if (budget_spent()) {
+      not_run.fetch_add(w->cases.size(), std::memory_order_relaxed);
+      return;
+    }
     const datasets::Problem& first = w->problems.front();
     std::optional<datasets::SceneMaps> maps;
     std::string load_error;
@@ -162,6 +225,10 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
       load_error = ex.what();
     }
     tbb::parallel_for_each(w->cases.begin(), w->cases.end(), [&](std::size_t ci) {
+      if (budget_spent()) {
+        not_run.fetch_add(1, std::memory_order_relaxed);
+        return;
+      }
       const Case& c = cases[ci];
       const datasets::Problem& p = w->problems[c.problem];
       const PlannerBlueprint& bp = blueprints[c.planner];
@@ -175,15 +242,21 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
   });
   progress.finish();
   summary.ran = ran.load();
+  summary.not_run = not_run.load();
+  if (summary.not_run > 0 && summary.ran > 0) {
+    // At the rate this run achieved (its threads, map loading and all).
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+    summary.not_run_seconds = spent * static_cast<double>(summary.not_run) / static_cast<double>(summary.ran);
+  }
 
   const auto records = writer.finalize();
   for (const auto& r : records) summary.errors += r.error.empty() ? 0 : 1;
   summary.tables_markdown =
       analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty));
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  manifest["status"] = "complete";
-  manifest["cases"] = {{"in_shard", summary.cases}, {"ran", summary.ran}, {"resumed", summary.resumed},
-                       {"records", records.size()}, {"errors", summary.errors}};
+  manifest["status"] = summary.not_run > 0 ? "incomplete (time budget spent)" : "complete";
+  manifest["cases"] = {{"in_shard", summary.cases}, {"ran", summary.ran},         {"resumed", summary.resumed},
+                       {"records", records.size()}, {"errors", summary.errors}, {"not_run", summary.not_run}};
   manifest["skipped"] = summary.skipped;
   manifest["seconds"] = summary.seconds;
   write_manifest(options.out, manifest);

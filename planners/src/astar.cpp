@@ -52,9 +52,13 @@ PlanResult AStar::plan(const PlanningProblem& problem) {
   const search::BestFirstOptions options{
       params_.weight, params_.corner_cutting ? core::CornerCutting::allowed : core::CornerCutting::forbidden,
       params_.heuristic != search::HeuristicKind::authors};
+  // f is monotone only with weight 1 and a consistent heuristic; the radix heap needs that.
+  const bool monotone = options.consistent_heuristic && options.weight == 1.0;
   PlanResult result = search::with_heuristic(params_.heuristic, problem.goal, [&](const auto& h) {
-    return search::best_first_search(workspace_, open_, m.width(), m.height(), problem.start, problem.goal,
-                                     model, h, options);
+    return monotone ? search::best_first_search(workspace_, open_.monotone, m.width(), m.height(), problem.start,
+                                                problem.goal, model, h, options)
+                    : search::best_first_search(workspace_, open_.general, m.width(), m.height(), problem.start,
+                                                problem.goal, model, h, options);
   });
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -19,7 +19,9 @@ namespace {
 struct RunCli {
   std::string config, out = "runs/latest", shard = "0/1", data;
   int threads = 0;
+  double time_budget = 0.0;
   bool resume = false, save_paths = false, quiet = false;
+  bool figures = false;
 };
 
 void run(const RunCli& o, int& exit_code) {
@@ -28,19 +30,32 @@ void run(const RunCli& o, int& exit_code) {
   options.out = o.out;
   if (o.threads < 0) throw core::InputError(fmt::format("--threads {}: expected 0 (all cores) or more", o.threads));
   options.threads = o.threads;
+  if (!(o.time_budget >= 0.0 && o.time_budget <= 1e9)) {
+    throw core::InputError(fmt::format("--time-budget {}: expected seconds in 0..1e9 (0 = no budget)", o.time_budget));
+  }
+  options.time_budget_seconds = o.time_budget;
   std::tie(options.shard_index, options.shard_count) = parse_shard(o.shard);
   options.resume = o.resume;
   options.save_paths = o.save_paths;
+  if (o.figures) options.save_paths = true;  // the path figures draw paths.jsonl
   options.progress = !o.quiet;
   if (!o.data.empty()) options.data_root = o.data;
   const RunSummary s = run_experiment(e, options);
   std::cout << s.tables_markdown;
   fmt::print(stderr, "run '{}': {} cases in this shard, {} run now, {} resumed, {} errors, {:.1f} s -> {}\n", e.name,
              s.cases, s.ran, s.resumed, s.errors, s.seconds, o.out);
+  if (s.not_run > 0) {
+    fmt::print(stderr, "time budget of {} s spent: {} case(s) not run, needing about {}; finish them with --resume\n",
+               o.time_budget, s.not_run,
+               s.not_run_seconds ? fmt::format("{:.1f} s more at this run's rate", *s.not_run_seconds)
+                                 : std::string("an unknown time (no case finished within the budget)"));
+    exit_code = 1;
+  }
   if (s.errors > 0) {
     fmt::print(stderr, "{} case(s) could not run: see the 'error' column of {}/records.csv\n", s.errors, o.out);
     exit_code = 1;
   }
+  if (o.figures) write_run_figures(o.out, o.data);
 }
 
 }  // namespace
@@ -53,9 +68,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")->default_val(0);
   cmd->add_option("--shard", o->shard, "run shard i of N (i/N), e.g. one Slurm array task")->default_val("0/1");
   cmd->add_option("--data", o->data, "data root (default: $URABENCH_DATA, else ../shared/datasets)");
+  cmd->add_option("--time-budget", o->time_budget,
+                  "seconds after which no new case starts; the rest is reported, for --resume (0 = none)")
+      ->default_val(0);
   cmd->add_flag("--resume", o->resume, "keep finished records in --out and run only the rest");
   cmd->add_flag("--save-paths", o->save_paths, "also write every path to paths.jsonl");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
+  cmd->add_flag("--figures", o->figures, "then write figures and report.md/html (as `urabench figures`; implies --save-paths)");
   cmd->callback([o, &exit_code] { run(*o, exit_code); });
 
   auto dir = std::make_shared<std::string>();

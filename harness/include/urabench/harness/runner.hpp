@@ -20,6 +20,7 @@ struct RunOptions {
   bool save_paths = false;
   bool progress = true;
   std::optional<std::filesystem::path> data_root;  // overrides the experiment's and $URABENCH_DATA
+  double time_budget_seconds = 0.0;  // > 0: no new case starts once this much wall time is spent
 };
 
 struct RunSummary {
@@ -27,6 +28,8 @@ struct RunSummary {
   std::size_t ran = 0;        // run now
   std::size_t resumed = 0;    // already in the records
   std::size_t errors = 0;     // error records among all records
+  std::size_t not_run = 0;    // left unscheduled because the time budget was spent
+  std::optional<double> not_run_seconds;  // estimated wall time they need (from the cases that ran)
   std::vector<std::string> skipped;  // datasets not present, with the reason
   std::string tables_markdown;
   double seconds = 0.0;
@@ -38,6 +41,17 @@ std::pair<int, int> parse_shard(const std::string& text);
 // Stable 64-bit seed for a case from its parts (does not depend on threads or order).
 std::uint64_t case_seed(std::uint64_t run_seed, const std::string& a, const std::string& b = "",
                         const std::string& c = "", const std::string& d = "");
+
+// Peak memory of a run, estimated before it starts: every worker holds one workspace per planner
+// (g, parent, heap position, stamp and heap entry: ~32 bytes per cell) and one image's maps
+// (float probability + byte mask: 5 bytes per cell).
+inline constexpr std::uint64_t kWorkspaceBytesPerCell = 32;
+inline constexpr std::uint64_t kMapBytesPerCell = 5;
+std::uint64_t estimate_run_bytes(std::uint64_t cells, std::size_t planners, int threads);
+// Memory the system can give this process now (MemAvailable, else sysconf(_SC_AVPHYS_PAGES)).
+std::uint64_t available_memory_bytes();
+// Throws core::InputError with the estimate when it exceeds `available` bytes.
+void check_run_memory(int grid_width, int grid_height, std::size_t planners, int threads, std::uint64_t available);
 
 RunSummary run_experiment(const Experiment& experiment, const RunOptions& options);
 

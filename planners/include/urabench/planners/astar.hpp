@@ -33,7 +33,7 @@ class AStar final : public StaticPlanner {
   std::string name_;
   AStarParams params_;
   search::GridWorkspace workspace_;
-  search::IndexedHeap<search::AStarKey, std::less<search::AStarKey>, 4> open_;
+  search::AStarOpenLists open_;
 };
 
 }  // namespace urabench::planners

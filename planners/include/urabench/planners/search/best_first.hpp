@@ -2,16 +2,19 @@
 // The A* search core shared by dijkstra, astar, astar30 and wastar: best-first search on the
 // 8-connected grid with f = g + w * h, decrease-key on an indexed heap and no re-opening
 // (Hart, Nilsson & Raphael 1968; Pohl 1970 for the weight). The cost model decides which cells
-// are passable and what entering a cell costs; the heuristic is a template parameter so the hot
-// loop is specialised per heuristic.
+// are passable and what entering a cell costs; the heuristic and the open list are template
+// parameters so the hot loop is specialised per heuristic and per queue (Warthog's policy style).
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "urabench/core/neighbourhood.hpp"
 #include "urabench/planners/planner.hpp"
 #include "urabench/planners/search/grid_workspace.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
+#include "urabench/planners/search/radix_heap.hpp"
 
 namespace urabench::planners::search {
 
@@ -22,6 +25,26 @@ struct AStarKey {
   float h;
   // Non-short-circuit operators so the comparison compiles to flag arithmetic, not branches.
   friend bool operator<(const AStarKey& a, const AStarKey& b) { return (a.f < b.f) | ((a.f == b.f) & (a.h < b.h)); }
+};
+
+// Radix of an A* key for RadixHeap: the bits of f (f >= 0) above the low DropBits. Keys that share
+// a radix pop LIFO, so f within 2^DropBits ulps counts as a tie. That is exact where rounding noise
+// is below the quantum and distinct f values are further apart: with step costs 1 and sqrt(2) and
+// the octile or zero heuristic every f is A + B*sqrt(2) (integers A, B), and distinct values differ
+// by at least 1 / (2*sqrt(2)*|B|) (about 1e-4 on a 600^2 grid), while the quantum is 2^-32 * f
+// (2e-7 at f = 1000) and the noise of a sum of n steps at most n ulps (1e-9 at n = f = 2000).
+template <unsigned DropBits>
+struct AStarRadix {
+  std::uint64_t operator()(const AStarKey& k) const noexcept { return std::bit_cast<std::uint64_t>(k.f) >> DropBits; }
+};
+inline constexpr unsigned kAStarRadixDropBits = 20;  // 2^20 ulp = 2^-32 relative; BM_AStarQueue: 0 bits 15.5, 20 bits 18.5 M/s
+
+// The open lists an A*-family planner keeps: a radix heap where f is monotone (weight 1 and a
+// consistent heuristic: Dijkstra, octile, euclidean), the 4-ary indexed heap otherwise.
+// bench/queue_bench.cpp (BM_AStarQueue) compares them and the other queues on the A* trace.
+struct AStarOpenLists {
+  RadixHeap<AStarKey, AStarRadix<kAStarRadixDropBits>> monotone;
+  IndexedHeap<AStarKey, std::less<AStarKey>, 4> general;
 };
 
 struct BestFirstOptions {
@@ -43,9 +66,10 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
                              const Heuristic& h, const BestFirstOptions& options) {
   PlanResult result;
   const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  open.bind(&ws.heap_pos);
+  open.clear();  // before begin(): the queue's ids index the previous search's grid
   ws.begin(n);
   open.bind(&ws.heap_pos);
-  open.clear();
   const auto start_i = static_cast<std::uint32_t>(start.y * width + start.x);
   const auto goal_i = static_cast<std::uint32_t>(goal.y * width + goal.x);
   if (!model.passable(start_i) || !model.passable(goal_i)) {
@@ -80,7 +104,7 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
     const int sx = static_cast<int>(s % static_cast<std::uint32_t>(width));
     const int sy = static_cast<int>(s / static_cast<std::uint32_t>(width));
     const double gs = ws.g[s];
-    const auto relax = [&](std::uint32_t t, int nx, int ny, double step_length) {
+    const auto relax = [&](std::uint32_t t, int nx, int ny, double step_length) __attribute__((always_inline)) {
       ws.touch(t);
       const std::int32_t pos = ws.heap_pos[t];
       if (pos == kClosed) return;
@@ -102,18 +126,23 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
       }
     };
     const bool interior = sx > 0 && sy > 0 && sx < width - 1 && sy < height - 1;
-    for (const core::Step& step : core::kEightNeighbours) {
+    // Unrolled over the eight steps so that offsets and step lengths are constants.
+    const auto visit = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) {
+      constexpr core::Step step = core::kEightNeighbours[I];
       const int nx = sx + step.dx, ny = sy + step.dy;
       // Interior cells (almost all of them) have all eight neighbours in bounds.
-      if (!interior && (nx < 0 || ny < 0 || nx >= width || ny >= height)) continue;
+      if (!interior && (nx < 0 || ny < 0 || nx >= width || ny >= height)) return;
       const auto t = static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * width + step.dx);
-      if (!model.passable(t)) continue;
+      if (!model.passable(t)) return;
       if (step.diagonal() && options.corners == core::CornerCutting::forbidden &&
           (!passable_xy(nx, sy) || !passable_xy(sx, ny))) {
-        continue;
+        return;
       }
       relax(t, nx, ny, step.length);
-    }
+    };
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (visit(std::integral_constant<std::size_t, I>{}), ...);
+    }(std::make_index_sequence<core::kEightNeighbours.size()>{});
   }
   if (ws.touched(goal_i) && ws.heap_pos[goal_i] == kClosed) {
     result.reached_goal = true;

@@ -1,0 +1,60 @@
+#pragma once
+// The fixed problems the planner benchmarks run: the first problems of the MRD test split with the
+// authors' start/goal points (datasets/problems/mrd-test-authors.csv) on maps from the simulated
+// probability source, or the synthetic test set when the MRD data is absent. The synthetic set
+// needs no data on disk, so the CI performance gate (scripts/perf-gate.sh) uses it always.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "urabench/core/grid.hpp"
+#include "urabench/datasets/dataset.hpp"
+#include "urabench/datasets/probability_source.hpp"
+#include "urabench/datasets/problems.hpp"
+
+namespace urabench::bench {
+
+struct BenchProblem {
+  datasets::Problem problem;
+  const datasets::SceneMaps* maps;
+};
+
+struct ProblemSet {
+  std::string name;  // "mrd" or "synthetic"
+  std::map<std::string, datasets::SceneMaps> scenes;
+  std::vector<BenchProblem> problems;
+};
+
+#ifndef URABENCH_SOURCE_DIR
+#define URABENCH_SOURCE_DIR "."
+#endif
+
+// Up to `count` problems, one per image, in file order. `set` is "mrd" (falls back to "synthetic"
+// when the data is absent) or "synthetic".
+inline ProblemSet load_problem_set(const std::string& set, std::size_t count) {
+  namespace ds = urabench::datasets;
+  const std::filesystem::path problems_dir = std::filesystem::path(URABENCH_SOURCE_DIR) / "datasets" / "problems";
+  const auto root = ds::data_root();
+  const bool mrd = set == "mrd" && root && ds::dataset_present("mrd", *root);
+  ProblemSet out;
+  out.name = mrd ? "mrd" : "synthetic";
+  const auto file = problems_dir / (mrd ? "mrd-test-authors.csv" : "synthetic-test.csv");
+  const auto listing = ds::list_split(out.name, "test", root.value_or(std::filesystem::path{}));
+  const auto source = ds::make_probability_source({{"type", "simulated"}});
+  std::vector<ds::Problem> chosen;
+  for (const ds::Problem& p : ds::read_problems_csv(file)) {
+    if (chosen.size() >= count) break;
+    if (out.scenes.contains(p.image)) continue;
+    for (const ds::ImageRecord& r : listing) {
+      if (r.stem != p.image || (!r.label && out.name != "synthetic")) continue;
+      out.scenes.emplace(p.image, source->load(r, p.grid_width, p.grid_height, 1));
+      chosen.push_back(p);
+      break;
+    }
+  }
+  for (const ds::Problem& p : chosen) out.problems.push_back({p, &out.scenes.at(p.image)});
+  return out;
+}
+
+}  // namespace urabench::bench
