@@ -21,6 +21,7 @@ void DStarLiteCore::initialise(int width, int height, Cell start, Cell goal, con
   goal_i_ = index(goal);
   costs_ = costs;
   h_ = heuristic;
+  start_goal_distance_ = h_.goal_distance(start);
   km_ = 0.0;
   const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   g_.assign(n, kInfinity);
@@ -28,12 +29,20 @@ void DStarLiteCore::initialise(int width, int height, Cell start, Cell goal, con
   heap_pos_.assign(n, planners::search::kNotQueued);
   open_.bind(&heap_pos_);
   open_.clear();
+  closed_.assign(n, 0);
+  search_ = 1;
+  incons_.clear();
+  in_incons_.assign(n, 0);
+  merge_pending_ = false;
   rhs_[goal_i_] = 0.0;
   open_.push(goal_i_, key(goal_i_));
 }
 
 void DStarLiteCore::seed(std::span<const double> seed_g) {
   open_.clear();
+  for (const std::uint32_t s : incons_) in_incons_[s] = 0;
+  incons_.clear();
+  merge_pending_ = false;
   km_ = 0.0;
   last_ = start_;
   std::copy(seed_g.begin(), seed_g.end(), g_.begin());
@@ -47,7 +56,7 @@ DStarKey DStarLiteCore::key(std::uint32_t s) const {
   const double m = std::min(g_[s], rhs_[s]);
   if (m == kInfinity) return {kInfinity, kInfinity};
   const Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
-  return {m + h_(start_, c) + km_, m};
+  return {m + h_.evaluate(start_, c, start_goal_distance_) + km_, m};
 }
 
 double DStarLiteCore::best_successor(std::uint32_t s) const {
@@ -64,8 +73,29 @@ double DStarLiteCore::best_successor(std::uint32_t s) const {
 }
 
 void DStarLiteCore::update_vertex(std::uint32_t s) {
-  if (g_[s] != rhs_[s]) open_.push_or_update(s, key(s));
-  else open_.remove(s);
+  if (g_[s] == rhs_[s]) {
+    open_.remove(s);
+  } else if (bounded_ && g_[s] > rhs_[s] && closed(s) && s != index(start_)) {
+    // AD*: a closed state that became overconsistent waits for the next search. The robot's own
+    // state is exempt, or the search could not end with it consistent.
+    open_.remove(s);
+    if (!in_incons_[s]) {
+      in_incons_[s] = 1;
+      incons_.push_back(s);
+    }
+  } else {
+    open_.push_or_update(s, key(s));
+  }
+}
+
+void DStarLiteCore::merge_incons() {
+  if (!merge_pending_) return;
+  merge_pending_ = false;
+  for (const std::uint32_t s : incons_) {
+    in_incons_[s] = 0;
+    if (g_[s] != rhs_[s] && !open_.contains(s)) open_.push(s, key(s));
+  }
+  incons_.clear();
 }
 
 namespace {
@@ -85,6 +115,27 @@ bool before_start(const DStarKey& top, const DStarKey& start) {
 }  // namespace
 
 void DStarLiteCore::compute_shortest_path() {
+  merge_incons();
+  expand_until_start_consistent();
+  // OPEN ran dry with no plan for the robot while improvements wait in INCONS: they may be what
+  // connects it, so they join OPEN now, with a new CLOSED.
+  while (g_[index(start_)] == kInfinity && !incons_.empty()) {
+    next_closed();
+    merge_pending_ = true;
+    merge_incons();
+    expand_until_start_consistent();
+  }
+  next_closed();
+}
+
+void DStarLiteCore::next_closed() {
+  if (++search_ == 0) {  // wrapped: forget every stamp once every 2^32 searches
+    std::fill(closed_.begin(), closed_.end(), 0);
+    search_ = 1;
+  }
+}
+
+void DStarLiteCore::expand_until_start_consistent() {
   const std::uint32_t start_i = index(start_);
   while (!open_.empty() && (before_start(open_.top_key(), key(start_i)) || rhs_[start_i] > g_[start_i])) {
     const std::uint32_t u = open_.top().id;
@@ -102,6 +153,7 @@ void DStarLiteCore::compute_shortest_path() {
     if (g_[u] > rhs_[u]) {
       g_[u] = rhs_[u];
       open_.remove(u);
+      closed_[u] = search_;
       if (!enterable) continue;
       for (const core::Step& step : kEightNeighbours) {
         const int nx = ux + step.dx, ny = uy + step.dy;
@@ -158,8 +210,13 @@ void DStarLiteCore::cost_changed(std::uint32_t v, double old_straight, double ol
 }
 
 void DStarLiteCore::set_heuristic(const ReplanHeuristic& heuristic) {
+  // A heuristic that is nowhere smaller leaves every queued key a lower bound, which the search
+  // loop corrects when it pops the cell (k_old < k_new): no need to re-key the whole queue.
+  const bool keys_stay_lower_bounds = heuristic.dominates(h_);
   h_ = heuristic;
-  open_.rebuild([&](std::uint32_t s) { return key(s); });
+  start_goal_distance_ = h_.goal_distance(start_);
+  merge_pending_ = true;
+  if (!keys_stay_lower_bounds) open_.rebuild([&](std::uint32_t s) { return key(s); });
 }
 
 double DStarLiteCore::start_cost() const {
@@ -196,7 +253,8 @@ std::vector<Cell> DStarLiteCore::path() const {
 
 std::size_t DStarLiteCore::bytes() const noexcept {
   return (g_.capacity() + rhs_.capacity()) * sizeof(double) + heap_pos_.capacity() * sizeof(std::int32_t) +
-         open_.capacity_bytes();
+         open_.capacity_bytes() + (closed_.capacity() + incons_.capacity()) * sizeof(std::uint32_t) +
+         in_incons_.capacity();
 }
 
 std::string DStarLiteCore::check_invariants(bool check_keys) const {
@@ -208,8 +266,13 @@ std::string DStarLiteCore::check_invariants(bool check_keys) const {
       return fmt::format("cell {}: rhs {} but min over successors of c + g is {}", i, rhs_[i], expected);
     }
     const bool queued = heap_pos_[i] >= 0;
-    if (queued != (g_[i] != rhs_[i])) {
+    // A consistent cell may keep a stale INCONS flag; merge_incons skips it.
+    const bool waiting = !queued && in_incons_[i] != 0 && g_[i] != rhs_[i];
+    if ((queued || waiting) != (g_[i] != rhs_[i])) {
       return fmt::format("cell {}: g {} rhs {} but {}", i, g_[i], rhs_[i], queued ? "queued" : "not queued");
+    }
+    if (waiting && !(g_[i] > rhs_[i])) {
+      return fmt::format("cell {}: g {} rhs {} is underconsistent but waits in INCONS", i, g_[i], rhs_[i]);
     }
     // Keys are sums in a different order from when they were stored: allow rounding.
     const auto below = [](double now, double stored) { return now < stored - 1e-9 * (1.0 + std::abs(stored)); };

@@ -24,6 +24,7 @@ nlohmann::json UrdStarParams::to_json() const {
           {"gamma_increment", gamma_increment},
           {"stall_steps", stall_steps},
           {"detect_oscillation", detect_oscillation},
+          {"bounded_reexpansion", bounded_reexpansion},
           {"check_invariants", check_invariants}};
 }
 
@@ -37,7 +38,8 @@ UrdStarParams UrdStarParams::with(const nlohmann::json& overrides, const std::st
       .read("heuristic", heuristic_name).read("u_offset", p.u_offset)
       .read("gamma0", p.gamma0).read("gamma_period", p.gamma_period).read("gamma_divisor", p.gamma_divisor)
       .read("gamma_increment", p.gamma_increment).read("stall_steps", p.stall_steps)
-      .read("detect_oscillation", p.detect_oscillation).read("check_invariants", p.check_invariants);
+      .read("detect_oscillation", p.detect_oscillation).read("bounded_reexpansion", p.bounded_reexpansion)
+      .read("check_invariants", p.check_invariants);
   reader.finish();
   detail::finish_belief(planner, belief_name, p.belief);
   p.heuristic = detail::finish_heuristic(planner, heuristic_name);
@@ -85,6 +87,7 @@ void UrdStar::build_tree(core::Cell from) {
   moves_without_new_cell_ = 0;
   recent_count_ = 0;
   core_.initialise(belief_->width(), belief_->height(), from, goal_, &costs_, heuristic());
+  core_.set_bounded_reexpansion(params_.bounded_reexpansion);
   tree_expanded_ += ura_.build(*belief_, costs_, from, goal_, params_.tree, seed_g_);
   core_.seed(seed_g_);
   search();  // Algorithm 3 line 5: ComputeShortestPath from the URA* tree

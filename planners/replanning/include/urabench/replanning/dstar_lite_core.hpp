@@ -9,6 +9,20 @@
 // changes the eight edges into v; `cost_changed` updates rhs of the eight neighbours from the old
 // and new costs, and an rhs that depended on a now more expensive edge is recomputed as the best
 // successor (c + g) - not set to infinity, which was a defect of the authors' code.
+//
+// With an inconsistent heuristic (URD*'s) plain D* Lite may expand a state many times per search,
+// each time a neighbour popped later with a larger key lowers its rhs (about 27 times per cell in
+// URD*'s first search on a 600x600 grid). `set_bounded_reexpansion` switches on AD*'s rule
+// (Likhachev et al. 2005, "Anytime Dynamic A*", ComputeOrImprovePath): in one search a state is
+// expanded as overconsistent at most once (CLOSED); a closed state that becomes overconsistent
+// again goes to INCONS instead of OPEN. Underconsistent states are always queued, so cost
+// increases still propagate, and the robot's state is never deferred, so every search ends with
+// it consistent; a state is then expanded at most three times per search. INCONS joins OPEN at
+// the next search after the heuristic changed (URD*'s gamma schedule, the analogue of ARA*'s
+// decrease of epsilon), and at once, with a new CLOSED, when OPEN runs dry with no plan for the
+// robot (deferred improvements may be what connects it); not at every repair, which costs 3-4x
+// the expansions for the same plans (docs/deviations.md). With a consistent heuristic a closed
+// state never becomes overconsistent again within a search, so the rule changes nothing.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -41,12 +55,18 @@ class DStarLiteCore {
   void seed(std::span<const double> seed_g);
 
   void compute_shortest_path();
-  void move_start(core::Cell robot) { start_ = robot; }
+  // AD*'s CLOSED / INCONS bookkeeping (see the header comment); off by default (plain D* Lite).
+  void set_bounded_reexpansion(bool on) noexcept { bounded_ = on; }
+  void move_start(core::Cell robot) {
+    start_ = robot;
+    start_goal_distance_ = h_.goal_distance(robot);
+  }
   // Once before each batch of cost changes: k_m += h(s_last, s_start); s_last = s_start.
   void begin_cost_changes();
   // The entering costs of v changed from {old_straight, old_diagonal} to what `costs` holds now.
   void cost_changed(std::uint32_t v, double old_straight, double old_diagonal);
-  // Swaps the heuristic (URD*'s gamma schedule) and recomputes every queued key.
+  // Swaps the heuristic (URD*'s gamma schedule): recomputes every queued key unless the new
+  // heuristic dominates the old one, and schedules INCONS to join OPEN at the next search.
   void set_heuristic(const ReplanHeuristic& heuristic);
   const ReplanHeuristic& heuristic() const noexcept { return h_; }
 
@@ -64,12 +84,14 @@ class DStarLiteCore {
 
   std::uint64_t expanded() const noexcept { return expanded_; }
   std::size_t queue_size() const noexcept { return open_.size(); }
+  std::size_t incons_size() const noexcept { return incons_.size(); }
   std::size_t bytes() const noexcept;
 
   // Debug check of D* Lite's invariants; returns a description of the first violation, or an
   // empty string: heap order and positions; rhs(s) = min over successors of c + g (0 at the goal)
-  // for every cell; a cell is queued iff g != rhs; with check_keys, every queued key is a lower
-  // bound of the key the cell would get now (holds for consistent heuristics).
+  // for every cell; a cell is queued iff g != rhs (with bounded re-expansion: an inconsistent cell
+  // is queued or in INCONS, and INCONS holds only overconsistent cells); with check_keys, every
+  // queued key is a lower bound of the key the cell would get now (holds for consistent heuristics).
   std::string check_invariants(bool check_keys = true) const;
 
  private:
@@ -77,6 +99,10 @@ class DStarLiteCore {
   double best_successor(std::uint32_t s) const;
   std::optional<core::Cell> best_move(core::Cell from) const;
   void update_vertex(std::uint32_t s);
+  bool closed(std::uint32_t s) const noexcept { return closed_[s] == search_; }
+  void merge_incons();
+  void next_closed();  // a new, empty CLOSED (none between searches)
+  void expand_until_start_consistent();
   std::uint32_t index(core::Cell c) const { return static_cast<std::uint32_t>(c.y * width_ + c.x); }
 
   int width_ = 0, height_ = 0;
@@ -85,9 +111,18 @@ class DStarLiteCore {
   double km_ = 0.0;
   const EdgeCosts* costs_ = nullptr;
   ReplanHeuristic h_{};
+  double start_goal_distance_ = 0.0;  // h_.goal_distance(start_), kept with start_ and h_
   std::vector<double> g_, rhs_;
   std::vector<std::int32_t> heap_pos_;
   planners::search::IndexedHeap<DStarKey> open_;
+  bool bounded_ = false;
+  bool merge_pending_ = false;  // INCONS joins OPEN at the next search
+  // CLOSED of the current search as stamps (no clearing between searches); INCONS as a list with
+  // a membership flag.
+  std::vector<std::uint32_t> closed_;
+  std::uint32_t search_ = 0;
+  std::vector<std::uint32_t> incons_;
+  std::vector<std::uint8_t> in_incons_;
   std::uint64_t expanded_ = 0;
 };
 

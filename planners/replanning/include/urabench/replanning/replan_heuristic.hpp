@@ -24,7 +24,15 @@ struct ReplanHeuristic {
   double gamma = core::kSqrt2;  // URD*: the authors start at sqrt(2)
   double u_offset = 0.7;        // URD*, authors' variant
 
-  double operator()(core::Cell from, core::Cell s) const {
+  double operator()(core::Cell from, core::Cell s) const { return evaluate(from, s, goal_distance(from)); }
+
+  // d(from, goal), the only part of the URD* heuristics that depends on `from` alone: a search
+  // computes it once per robot position and calls evaluate.
+  double goal_distance(core::Cell from) const {
+    const double gx = from.x - goal.x, gy = from.y - goal.y;
+    return std::sqrt(gx * gx + gy * gy);
+  }
+  double evaluate(core::Cell from, core::Cell s, double d_goal) const {
     const int dxi = std::abs(from.x - s.x), dyi = std::abs(from.y - s.y);
     const double dx = dxi, dy = dyi;
     switch (kind) {
@@ -35,13 +43,19 @@ struct ReplanHeuristic {
       case Kind::urd_authors: break;
     }
     const double d = std::sqrt(dx * dx + dy * dy);
-    const double gx = from.x - goal.x, gy = from.y - goal.y;
-    const double d_goal = std::sqrt(gx * gx + gy * gy);
     // At the goal (d_goal = 0) the search is over; u = 1 keeps h finite.
     const double ratio = d_goal > 0.0 ? d / d_goal : 1.0;
     const double u = kind == Kind::urd_paper ? ratio : 1.0 / (ratio + u_offset);
     const double big_h = u * (gamma * std::min(dx, dy) + std::abs(dx - dy));
     return std::min(big_h, d);
+  }
+
+  // True when this heuristic is >= `other` for every pair of cells: the same kind and goal, and
+  // for URD* the same u(s) and a gamma at least as large (H grows with gamma).
+  bool dominates(const ReplanHeuristic& other) const noexcept {
+    if (kind != other.kind || goal != other.goal) return false;
+    if (kind != Kind::urd_paper && kind != Kind::urd_authors) return true;
+    return gamma >= other.gamma && (kind == Kind::urd_paper || u_offset == other.u_offset);
   }
 };
 

@@ -10,7 +10,11 @@
 //    a two-cell oscillation A-B-A-B;
 //  - entering a cell costs (1 - M(target)) + 1 straight / + 1.1 diagonal; sensed obstacles are
 //    infinite.
-// The URD* heuristic is inconsistent in general, so the repaired plan need not be optimal. With
+// The URD* heuristic is inconsistent in general, so the repaired plan need not be optimal, and
+// plain D* Lite would re-expand states many times per search; by default the core bounds that
+// with AD*'s CLOSED / INCONS rule (dstar_lite_core.hpp, docs/deviations.md). Its keys keep D* Lite's
+// k_m, which is exact only for heuristics obeying the triangle inequality (not URD*'s: u(s)
+// depends on s_start); with an inconsistent heuristic the keys only order the search. With
 // heuristic = euclidean and diagonal_step >= sqrt(2) (every move costs at least its length) the
 // heuristic is consistent and D* Lite's guarantee holds; the tests use that setting.
 #include <array>
@@ -36,6 +40,9 @@ struct UrdStarParams {
   double gamma_increment = 1.2;
   std::uint32_t stall_steps = 4;  // 0 disables
   bool detect_oscillation = true;
+  // AD*'s rule against re-expansions under the inconsistent URD* heuristic (dstar_lite_core.hpp);
+  // false gives plain D* Lite, which re-expands states up to tens of times (docs/deviations.md).
+  bool bounded_reexpansion = true;
   bool check_invariants = false;  // debug: D* Lite invariants after every search (keys only when consistent)
 
   nlohmann::json to_json() const;
