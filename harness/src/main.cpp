@@ -6,6 +6,9 @@
 
 #include "urabench/core/error.hpp"
 #include "urabench/harness/commands.hpp"
+#ifdef URABENCH_HAVE_TORCH
+#include "urabench/segmentation/model_source.hpp"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"urabench: uncertainty-aware path planning benchmark (URA*, URD* and baselines)"};
@@ -19,6 +22,7 @@ int main(int argc, char** argv) {
   urabench::harness::add_figures_command(app, exit_code);
   urabench::harness::add_compare_command(app, exit_code);
 #ifdef URABENCH_HAVE_TORCH
+  urabench::segmentation::register_model_probability_source();
   urabench::harness::add_segment_command(app, exit_code);
 #else
   app.add_subcommand("segment", "Segmentation (unavailable: this build has no LibTorch)")

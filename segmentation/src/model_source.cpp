@@ -1,0 +1,95 @@
+#include "urabench/segmentation/model_source.hpp"
+
+#include <fmt/format.h>
+
+#include <mutex>
+
+#include "urabench/core/error.hpp"
+#include "urabench/core/map_io.hpp"
+#include "urabench/datasets/probability_source.hpp"
+#include "urabench/datasets/scene.hpp"
+#include "urabench/segmentation/ensemble.hpp"
+#include "urabench/segmentation/prediction_cache.hpp"
+#include "urabench/segmentation/rgb_image.hpp"
+
+namespace urabench::segmentation {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ModelSource final : public datasets::ProbabilitySource {
+ public:
+  explicit ModelSource(const nlohmann::json& config) : config_(config) {
+    const std::string what = "probability source 'model'";
+    for (const auto& [key, value] : config.items()) {
+      if (key != "type" && key != "models" && key != "cache" && key != "device" && key != "tile" && key != "overlap") {
+        throw core::InputError(fmt::format("{}: unknown key '{}' (known: models, cache, device, tile, overlap)", what, key));
+      }
+    }
+    if (!config.contains("models") || !config.at("models").is_array() || config.at("models").empty()) {
+      throw core::InputError(what + ": 'models' must list one or more model files (urabench segment train)");
+    }
+    for (const auto& m : config.at("models")) {
+      if (!m.is_string()) throw core::InputError(what + ": 'models' entries must be file paths");
+      models_.emplace_back(m.get<std::string>());
+      model_hashes_.push_back(file_hash(models_.back()));  // also fails early on a missing file
+    }
+    cache_dir_ = config.value("cache", std::string("runs/cache"));
+    tiling_.tile = config.value("tile", true);
+    tiling_.overlap = config.value("overlap", -1);
+    ensemble_ = Ensemble::load(models_, config.value("device", std::string("auto")));
+  }
+
+  std::string name() const override { return "model"; }
+  nlohmann::json parameters() const override {
+    nlohmann::json p = config_;
+    p["model_hashes"] = model_hashes_;
+    return p;
+  }
+
+  datasets::SceneMaps load(const datasets::ImageRecord& image, int grid_width, int grid_height,
+                           std::uint64_t) const override {
+    if (!image.image) {
+      throw core::InputError(fmt::format("{}/{}: no image file, so the model cannot predict it", image.dataset, image.stem));
+    }
+    const std::string image_hash = file_hash(*image.image);
+    const PredictionCache cache(cache_dir_);
+    std::vector<core::ProbabilityGrid> members;
+    cv::Mat rgb;
+    for (std::size_t m = 0; m < ensemble_.size(); ++m) {
+      const std::string key = PredictionCache::key(model_hashes_[m], image_hash, tiling_key(tiling_));
+      if (auto hit = cache.find(key)) {
+        members.push_back(std::move(*hit));
+        continue;
+      }
+      if (rgb.empty()) rgb = load_rgb_image(*image.image);
+      // One network at a time: LibTorch parallelises inside each forward pass already.
+      std::lock_guard lock(inference_mutex_);
+      members.push_back(ensemble_.member(m).predict(rgb, tiling_));
+      cache.store(key, members.back());
+    }
+    datasets::SceneMaps maps;
+    maps.probability = core::resample_probability(fuse_max(members), grid_width, grid_height);
+    if (image.label) maps.ground_truth = datasets::load_ground_truth(image, grid_width, grid_height);
+    maps.source = fmt::format("model(ensemble of {})", ensemble_.size());
+    return maps;
+  }
+
+ private:
+  nlohmann::json config_;
+  std::vector<fs::path> models_;
+  std::vector<std::string> model_hashes_;
+  fs::path cache_dir_;
+  TilingOptions tiling_;
+  Ensemble ensemble_;
+  mutable std::mutex inference_mutex_;
+};
+
+}  // namespace
+
+void register_model_probability_source() {
+  datasets::register_probability_source(
+      "model", [](const nlohmann::json& config) { return std::make_unique<ModelSource>(config); });
+}
+
+}  // namespace urabench::segmentation

@@ -1,0 +1,67 @@
+// Prediction cache; see prediction_cache.hpp. Entries are .npy files named by the key.
+#include "urabench/segmentation/prediction_cache.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <fstream>
+
+#include "urabench/core/error.hpp"
+#include "urabench/core/map_io.hpp"
+#include "urabench/core/npy.hpp"
+
+namespace urabench::segmentation {
+namespace {
+
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
+constexpr std::uint64_t kFnvPrime = 1099511628211ull;
+
+std::uint64_t fnv1a(std::uint64_t h, const char* data, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= kFnvPrime;
+  }
+  return h;
+}
+
+}  // namespace
+
+std::string file_hash(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw core::InputError(fmt::format("{}: cannot read", file.string()));
+  std::uint64_t h = kFnvOffset;
+  std::array<char, 1 << 16> buf;
+  while (in) {
+    in.read(buf.data(), buf.size());
+    h = fnv1a(h, buf.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  return fmt::format("{:016x}", h);
+}
+
+std::string tiling_key(const TilingOptions& t) { return fmt::format("tile={},overlap={}", t.tile, t.overlap); }
+
+std::string PredictionCache::key(const std::string& model_hash, const std::string& image_hash,
+                                 const std::string& options) {
+  const std::string all = model_hash + "|" + image_hash + "|" + options;
+  return fmt::format("{:016x}", fnv1a(kFnvOffset, all.data(), all.size()));
+}
+
+std::optional<core::ProbabilityGrid> PredictionCache::find(const std::string& key) const {
+  const auto file = dir_ / (key + ".npy");
+  if (!std::filesystem::is_regular_file(file)) return std::nullopt;
+  try {
+    return core::load_probability_map(file);
+  } catch (const core::InputError&) {
+    return std::nullopt;  // a damaged entry is recomputed
+  }
+}
+
+void PredictionCache::store(const std::string& key, const core::ProbabilityGrid& probability) const {
+  std::filesystem::create_directories(dir_);
+  // Write then rename, so an interrupted run never leaves a half-written entry behind.
+  const auto tmp = dir_ / (key + ".npy.tmp");
+  core::write_npy(tmp, probability);
+  std::filesystem::rename(tmp, dir_ / (key + ".npy"));
+}
+
+}  // namespace urabench::segmentation
