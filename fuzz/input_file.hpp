@@ -1,13 +1,13 @@
 #pragma once
 // The loaders under test read files, so each fuzz input is written to one per-process scratch file
-// whose extension picks the format: in $URABENCH_FUZZ_TMP, else /dev/shm (tmpfs), else /tmp.
+// whose extension picks the format: in $URABENCH_FUZZ_TMP (scripts/fuzz.sh makes and removes one),
+// else /dev/shm (tmpfs), else /tmp.
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <string>
 
 namespace urabench::fuzz {
@@ -18,14 +18,6 @@ inline std::filesystem::path write_input(const std::uint8_t* data, std::size_t s
     return std::filesystem::path(std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp");
   }();
   const auto path = dir / ("urabench-fuzz-" + std::to_string(::getpid()) + extension);
-  // Removed when the fuzzer exits (one file per extension).
-  static struct Scratch {
-    std::set<std::filesystem::path> files;
-    ~Scratch() {
-      for (const auto& f : files) std::filesystem::remove(f);
-    }
-  } scratch;
-  scratch.files.insert(path);
   // A new file each time: truncating one in place makes ext4 flush it to disk on close.
   std::filesystem::remove(path);
   std::ofstream out(path, std::ios::binary);

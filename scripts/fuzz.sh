@@ -20,6 +20,10 @@ cmake --build --preset fuzz -j "$(nproc)" --target "${targets[@]/%/_fuzzer}"
 
 build=build/fuzz
 mkdir -p "$build/artifacts"
+# Scratch folder for the inputs the targets write to files (tmpfs when there is one).
+URABENCH_FUZZ_TMP=$(mktemp -d /dev/shm/urabench-fuzz.XXXXXX 2>/dev/null || mktemp -d)
+export URABENCH_FUZZ_TMP
+trap 'rm -rf "$URABENCH_FUZZ_TMP"' EXIT
 total=0
 for t in "${targets[@]}"; do
   # New inputs go to a scratch corpus; the committed seeds stay as they are.

@@ -52,7 +52,8 @@ TEST(Tables, TwiceMaxPenaltyUsesTheWorstSuccessOnTheSameProblem) {
 
 TEST(Tables, MaxAndExcludePenalties) {
   EXPECT_DOUBLE_EQ(row(summarize(two_planners(), FailurePenalty::max), "astar").normalized_length.mean, (1.2 + 1.5) / 2);
-  const auto& ex = row(summarize(two_planners(), FailurePenalty::exclude), "astar");
+  const auto rows = summarize(two_planners(), FailurePenalty::exclude);
+  const auto& ex = row(rows, "astar");
   EXPECT_DOUBLE_EQ(ex.normalized_length.mean, 1.2);
   EXPECT_DOUBLE_EQ(ex.path_accuracy.mean, 50.0);
   EXPECT_EQ(ex.normalized_length.n, 1u);
@@ -63,7 +64,8 @@ TEST(Tables, ErrorRecordsAreCountedNotAveraged) {
   Record err = make("astar", 2, false, 0, 0);
   err.error = "corrupt image";
   records.push_back(err);
-  const auto& a = row(summarize(records, FailurePenalty::twice_max), "astar");
+  const auto rows = summarize(records, FailurePenalty::twice_max);
+  const auto& a = row(rows, "astar");
   EXPECT_EQ(a.errors, 1u);
   EXPECT_EQ(a.problems, 2u);
 }

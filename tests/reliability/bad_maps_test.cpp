@@ -32,10 +32,20 @@ TEST_F(BadImages, MissingFileIsNamed) {
   EXPECT_THAT(input_error([&] { core::load_mask(p); }), HasSubstr("no such file"));
 }
 
-TEST_F(BadImages, GarbageBytesCannotBeDecoded) {
+TEST_F(BadImages, GarbageBytesAreNotAnImage) {
   const auto p = write("garbage.png", "this is not an image at all");
-  EXPECT_THAT(input_error([&] { core::load_probability_map(p); }), AllOf(HasSubstr(p.string()), HasSubstr("cannot decode")));
-  EXPECT_THAT(input_error([&] { core::load_mask(p); }), HasSubstr("cannot decode"));
+  EXPECT_THAT(input_error([&] { core::load_probability_map(p); }),
+              AllOf(HasSubstr(p.string()), HasSubstr("not a PNG, JPEG or TIFF image (unrecognised signature)")));
+  EXPECT_THAT(input_error([&] { core::load_mask(p); }), HasSubstr("unrecognised signature"));
+}
+
+TEST_F(BadImages, OtherFormatsNeverReachOpenCV) {
+  // A DICOM preamble: Debian's OpenCV hands it to GDCM, which aborted the process on this file
+  // (found by map_loader_fuzzer). Likewise a .npy file given as a mask.
+  const auto dicom = write("scan.png", std::string(128, ' ') + "DICM   ");
+  EXPECT_THAT(input_error([&] { core::load_mask(dicom); }), HasSubstr("unrecognised signature"));
+  const auto npy_mask = write("mask.npy", npy("<f4", "(1, 1)", raw_bytes(std::vector<float>{1.0f})));
+  EXPECT_THAT(input_error([&] { core::load_mask(npy_mask); }), HasSubstr("not a PNG, JPEG or TIFF image"));
 }
 
 TEST_F(BadImages, TruncatedPngCannotBeDecoded) {
@@ -45,9 +55,9 @@ TEST_F(BadImages, TruncatedPngCannotBeDecoded) {
   EXPECT_THAT(input_error([&] { core::load_probability_map(p); }), HasSubstr("cannot decode"));
 }
 
-TEST_F(BadImages, EmptyFileCannotBeDecoded) {
+TEST_F(BadImages, EmptyFileIsNotAnImage) {
   const auto p = write("empty.png", "");
-  EXPECT_THAT(input_error([&] { core::load_mask(p); }), HasSubstr("cannot decode"));
+  EXPECT_THAT(input_error([&] { core::load_mask(p); }), HasSubstr("not a PNG, JPEG or TIFF image (empty file)"));
 }
 
 TEST_F(BadImages, ZeroSizedPngCannotBeDecoded) {
