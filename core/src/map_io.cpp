@@ -29,30 +29,9 @@ std::string opencv_pixel_limit() {
   return v != nullptr ? std::string(v) : std::string("2^30");
 }
 
-// cv::imread picks a decoder by content, not extension, and Debian's OpenCV also has DICOM (GDCM),
-// HDR, PxM, ... decoders; GDCM aborts the process on some malformed files. Only PNG, JPEG and TIFF
-// reach OpenCV.
-void require_known_signature(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<unsigned char, 8> b{};
-  in.read(reinterpret_cast<char*>(b.data()), b.size());
-  const auto n = static_cast<std::size_t>(in.gcount());
-  const auto starts = [&](std::initializer_list<unsigned char> magic) {
-    return n >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
-  };
-  const bool png = starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
-  const bool jpeg = starts({0xff, 0xd8, 0xff});
-  const bool tiff = starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42}) || starts({'I', 'I', 43, 0}) ||
-                    starts({'M', 'M', 0, 43});  // classic and BigTIFF
-  if (!png && !jpeg && !tiff) {
-    throw InputError(fmt::format("{}: not a PNG, JPEG or TIFF image ({})", path.string(),
-                                 n == 0 ? "empty file" : "unrecognised signature"));
-  }
-}
-
 cv::Mat read_image(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: no such file", path.string()));
-  require_known_signature(path);
+  require_image_signature(path);
   cv::Mat m;
   try {
     m = cv::imread(path.string(), cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
@@ -106,6 +85,27 @@ void validate_probabilities(const ProbabilityGrid& g, const std::string& what) {
 }
 
 }  // namespace
+
+// cv::imread picks a decoder by content, not extension, and Debian's OpenCV also has DICOM (GDCM),
+// HDR, PxM, ... decoders; GDCM aborts the process on some malformed files. Only PNG, JPEG and TIFF
+// reach OpenCV.
+void require_image_signature(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::array<unsigned char, 8> b{};
+  in.read(reinterpret_cast<char*>(b.data()), b.size());
+  const auto n = static_cast<std::size_t>(in.gcount());
+  const auto starts = [&](std::initializer_list<unsigned char> magic) {
+    return n >= magic.size() && std::equal(magic.begin(), magic.end(), b.begin());
+  };
+  const bool png = starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
+  const bool jpeg = starts({0xff, 0xd8, 0xff});
+  const bool tiff = starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42}) || starts({'I', 'I', 43, 0}) ||
+                    starts({'M', 'M', 0, 43});  // classic and BigTIFF
+  if (!png && !jpeg && !tiff) {
+    throw InputError(fmt::format("{}: not a PNG, JPEG or TIFF image ({})", path.string(),
+                                 n == 0 ? "empty file" : "unrecognised signature"));
+  }
+}
 
 ProbabilityGrid probability_from_mat(const cv::Mat& input, const std::string& what) {
   cv::Mat m = single_channel(input, what);

@@ -7,11 +7,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/map_io.hpp"
 
 namespace urabench::segmentation {
 
 cv::Mat load_rgb_image(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw core::InputError(fmt::format("{}: no such image file", path.string()));
+  core::require_image_signature(path);
   const cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (raw.empty()) throw core::InputError(fmt::format("{}: cannot decode image", path.string()));
   if (raw.channels() != 3 && raw.channels() != 4) {

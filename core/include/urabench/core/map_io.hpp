@@ -8,6 +8,10 @@
 
 namespace urabench::core {
 
+// Throws InputError unless the file starts like a PNG, JPEG or TIFF. Call it before any cv::imread:
+// OpenCV picks a decoder by content, and some of Debian's (GDCM for DICOM) abort on bad input.
+void require_image_signature(const std::filesystem::path& path);
+
 // Probability that a pixel is traversable, from:
 //  - .png/.tif/.tiff/.jpg 8-bit (v / 255) or 16-bit (v / 65535) single channel (or 3 equal channels);
 //  - .tif/.tiff float32 single channel, values used as they are;
