@@ -1,33 +1,21 @@
 // Runs the real `urabench plan` executable and checks its JSON and its errors.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "urabench/core/map_io.hpp"
+#include "support/run_cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int status;
-  std::string out;
-};
+using urabench::testing::CommandRun;
 
-CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(URABENCH_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+CommandRun run(const std::string& args) { return urabench::testing::run_urabench(args); }
 
 class PlanCommand : public ::testing::Test {
  protected:

@@ -1,33 +1,21 @@
 // Runs the real `urabench segment train|predict|eval` on a fake MRD tree of synthetic scenes.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "support/run_cli.hpp"
 #include "segmentation/synthetic_scene.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int status;
-  std::string out;
-};
+using urabench::testing::CommandRun;
 
-CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(URABENCH_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+CommandRun run(const std::string& args) { return urabench::testing::run_urabench(args); }
 
 std::string read(const fs::path& f) {
   std::ifstream in(f);
