@@ -32,7 +32,11 @@ class ModelSource final : public datasets::ProbabilitySource {
     for (const auto& m : config.at("models")) {
       if (!m.is_string()) throw core::InputError(what + ": 'models' entries must be file paths");
       models_.emplace_back(m.get<std::string>());
-      model_hashes_.push_back(file_hash(models_.back()));  // also fails early on a missing file
+      if (!fs::is_regular_file(models_.back())) {
+        throw core::InputError(fmt::format("{}: model file {} not found (train one with `urabench segment train`)",
+                                           what, models_.back().string()));
+      }
+      model_hashes_.push_back(file_hash(models_.back()));
     }
     cache_dir_ = config.value("cache", std::string("runs/cache"));
     tiling_.tile = config.value("tile", true);
