@@ -15,19 +15,9 @@ namespace {
 
 using core::Cell;
 
-struct Case {
-  core::ProbabilityGrid map;
-  Cell start, goal;
-};
+using Case = testing::PlanningCase;
 
-Case random_case(std::uint64_t seed, int w, int h) {
-  std::mt19937_64 rng(seed);
-  Case c{testing::random_probability_map(w, h, seed, 1), {}, {}};
-  std::uniform_int_distribution<int> ux(0, w - 1), uy(0, h - 1);
-  c.start = {ux(rng), uy(rng)};
-  c.goal = {ux(rng), uy(rng)};
-  return c;
-}
+Case random_case(std::uint64_t seed, int w, int h) { return testing::random_planning_case(seed, w, h, seed); }
 
 double oracle_cost(const Case& c, float threshold, bool corner_cutting) {
   const auto& m = c.map;

@@ -17,10 +17,7 @@ namespace {
 
 using core::Cell;
 
-struct Case {
-  core::ProbabilityGrid map;
-  Cell start, goal;
-};
+using Case = testing::PlanningCase;
 
 // Smoothed noise lifted a little so that about a third of the cells are blocked at 0.5, with start
 // and goal on free cells far apart.

@@ -81,4 +81,20 @@ inline core::ProbabilityGrid random_probability_map(int width, int height, std::
   return g;
 }
 
+// A probability map with a start and a goal for planner tests.
+struct PlanningCase {
+  core::ProbabilityGrid map;
+  core::Cell start, goal;
+};
+
+// random_probability_map(w, h, seed, 1) with start and goal drawn uniformly from `point_seed`.
+inline PlanningCase random_planning_case(std::uint64_t seed, int width, int height, std::uint64_t point_seed) {
+  std::mt19937_64 rng(point_seed);
+  PlanningCase c{random_probability_map(width, height, seed, 1), {}, {}};
+  std::uniform_int_distribution<int> ux(0, width - 1), uy(0, height - 1);
+  c.start = {ux(rng), uy(rng)};
+  c.goal = {ux(rng), uy(rng)};
+  return c;
+}
+
 }  // namespace urabench::testing
