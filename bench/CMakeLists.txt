@@ -1,6 +1,7 @@
 add_executable(urabench_bench bench_main.cpp reference_bench.cpp queue_bench.cpp heuristic_bench.cpp planner_bench.cpp scaling_bench.cpp
-               replanning_bench.cpp)
-target_link_libraries(urabench_bench PRIVATE urabench::planners urabench::replanning urabench::datasets benchmark::benchmark
+               replanning_bench.cpp harness_bench.cpp)
+target_link_libraries(urabench_bench PRIVATE urabench::planners urabench::replanning urabench::datasets urabench::harness
+                      benchmark::benchmark
                       urabench::warnings)
 # The planner benchmarks read the committed problem files under datasets/problems/.
 target_compile_definitions(urabench_bench PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

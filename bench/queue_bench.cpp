@@ -124,11 +124,11 @@ void BM_AStarQueue(benchmark::State& state) {
   }
   state.counters["expansions_per_s"] = benchmark::Counter(static_cast<double>(expanded), benchmark::Counter::kIsRate);
 }
-using AStarBinary = search::IndexedHeap<search::AStarKey>;
-using AStarFourAry = search::IndexedHeap<search::AStarKey, std::less<search::AStarKey>, 4>;
-using AStarLazy = search::LazyQueue<search::AStarKey>;
-using AStarRadixExact = search::RadixHeap<search::AStarKey, search::AStarRadix<0>>;
-using AStarRadixDefault = search::RadixHeap<search::AStarKey, search::AStarRadix<search::kAStarRadixDropBits>>;
+using AStarBinary = search::IndexedHeap<search::FKey>;
+using AStarFourAry = search::IndexedHeap<search::FKey, std::less<search::FKey>, 4>;
+using AStarLazy = search::LazyQueue<search::FKey>;
+using AStarRadixExact = search::RadixHeap<search::FKey, search::AStarRadix<0>>;
+using AStarRadixDefault = search::RadixHeap<search::FKey, search::AStarRadix<search::kAStarRadixDropBits>>;
 BENCHMARK_TEMPLATE(BM_AStarQueue, AStarBinary)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_AStarQueue, AStarFourAry)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_AStarQueue, AStarLazy)->Unit(benchmark::kMillisecond);

@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/neighbourhood.hpp"
@@ -31,13 +33,13 @@ struct UraModel {
   }
   FKey key(double g, std::uint32_t s, double eps) const {
     const double h = heuristic(s);
-    return {g + eps * h, h};
+    return {g + eps * h, static_cast<float>(h)};
   }
 };
 
 // ARA*'s ImprovePath: expands states in key order until key(goal) <= min key in OPEN. A state
 // improved after its expansion in this pass goes to INCONS instead of OPEN.
-void improve_path(search::AraWorkspace& ws, search::IndexedHeap<FKey>& open, const UraModel& model, int height,
+void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraModel& model, int height,
                   std::uint32_t goal, double eps, SearchStats& stats) {
   search::GridWorkspace& c = ws.cells;
   const double goal_h = model.heuristic(goal);
@@ -50,26 +52,35 @@ void improve_path(search::AraWorkspace& ws, search::IndexedHeap<FKey>& open, con
     ++stats.expanded;
     const int sx = static_cast<int>(s % width), sy = static_cast<int>(s / width);
     const double gs = c.g[s];
-    for (const core::Step& step : core::kEightNeighbours) {
-      const int nx = sx + step.dx, ny = sy + step.dy;
-      if (nx < 0 || ny < 0 || nx >= model.width || ny >= height) continue;
-      const auto t = static_cast<std::uint32_t>(ny) * width + static_cast<std::uint32_t>(nx);
+    const bool interior = sx > 0 && sy > 0 && sx < model.width - 1 && sy < height - 1;
+    // Unrolled over the eight steps so that offsets and step lengths are constants; interior cells
+    // (almost all of them) skip the bounds tests.
+    const auto visit = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) __attribute__((always_inline)) {
+      constexpr core::Step step = core::kEightNeighbours[I];
+      if (!interior) {
+        const int nx = sx + step.dx, ny = sy + step.dy;
+        if (nx < 0 || ny < 0 || nx >= model.width || ny >= height) return;
+      }
+      const auto t = static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * model.width + step.dx);
       c.touch(t);
       const double gt = gs + model.cost(t, step.length);
-      if (!(gt < c.g[t])) continue;
+      if (!(gt < c.g[t])) return;
       c.g[t] = gt;
       c.parent[t] = static_cast<std::int32_t>(s);
       ++stats.generated;
       if (ws.closed(t)) ws.add_incons(t);
       else open.push_or_update(t, model.key(gt, t, eps));
-    }
+    };
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (visit(std::integral_constant<std::size_t, I>{}), ...);
+    }(std::make_index_sequence<core::kEightNeighbours.size()>{});
   }
 }
 
 // Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.
-void prepare_next_pass(search::AraWorkspace& ws, search::IndexedHeap<FKey>& open, const UraModel& model,
+void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, const UraModel& model,
                        double eps) {
-  for (const std::uint32_t s : ws.incons) open.push(s, FKey{0.0, 0.0});  // real key set by rebuild
+  for (const std::uint32_t s : ws.incons) open.push(s, FKey{0.0, 0.0f});  // real key set by rebuild
   const search::GridWorkspace& c = ws.cells;
   open.rebuild([&](std::uint32_t s) { return model.key(c.g[s], s, eps); });
   ws.begin_pass();
@@ -93,6 +104,11 @@ double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, st
 
 void check_probabilities(const core::ProbabilityGrid& m, std::string_view planner) {
   const float* v = m.data();
+  // One branch-free scan that GCC vectorises (an int accumulator; a bool one is not vectorised):
+  // 50 us instead of 280 us on 600^2 cells. The offending cell is looked for only on failure.
+  int invalid = 0;
+  for (std::size_t i = 0; i < m.size(); ++i) invalid |= static_cast<int>(!(v[i] >= 0.0f)) | static_cast<int>(!(v[i] <= 1.0f));
+  if (invalid == 0) return;
   for (std::size_t i = 0; i < m.size(); ++i) {
     if (!(v[i] >= 0.0f && v[i] <= 1.0f)) {
       const Cell c = m.cell(i);

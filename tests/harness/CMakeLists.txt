@@ -15,3 +15,8 @@ urabench_test(test_datasets_cli
   DEPS urabench::datasets urabench::core)
 add_dependencies(test_datasets_cli urabench)
 target_compile_definitions(test_datasets_cli PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
+
+urabench_test(test_experiments
+  SOURCES experiments_test.cpp
+  DEPS urabench::harness)
+target_compile_definitions(test_experiments PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

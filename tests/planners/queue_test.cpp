@@ -178,10 +178,10 @@ void check_astar_with_queue() {
 }
 
 TEST(Queues, AStarCoreIsOptimalWithEachQueue) {
-  check_astar_with_queue<IndexedHeap<AStarKey>>();
-  check_astar_with_queue<IndexedHeap<AStarKey, std::less<AStarKey>, 4>>();
-  check_astar_with_queue<LazyQueue<AStarKey>>();
-  check_astar_with_queue<RadixHeap<AStarKey, AStarRadix<kAStarRadixDropBits>>>();
+  check_astar_with_queue<IndexedHeap<FKey>>();
+  check_astar_with_queue<IndexedHeap<FKey, std::less<FKey>, 4>>();
+  check_astar_with_queue<LazyQueue<FKey>>();
+  check_astar_with_queue<RadixHeap<FKey, AStarRadix<kAStarRadixDropBits>>>();
 }
 
 // Once a planner's workspace and queues have grown to a problem, planning it again allocates only

@@ -28,7 +28,7 @@ RraStar::RraStar(RraStarParams params, std::string name) : name_(std::move(name)
 planners::search::FKey RraStar::key(std::uint32_t s) const {
   const core::Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
   const double h = h_(robot_, c);
-  return {g_[s] + h, h};
+  return {g_[s] + h, static_cast<float>(h)};
 }
 
 void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell goal) {

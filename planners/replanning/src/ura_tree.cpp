@@ -29,7 +29,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
     const double dx = static_cast<int>(i % static_cast<std::uint32_t>(w)) - target.x;
     const double dy = static_cast<int>(i / static_cast<std::uint32_t>(w)) - target.y;
     const double hv = std::sqrt(dx * dx + dy * dy) - params.alpha * belief.probability(i);
-    return FKey{ws_.g[i] + eps * hv, hv};
+    return FKey{ws_.g[i] + eps * hv, static_cast<float>(hv)};
   };
   const auto goal_i = static_cast<std::uint32_t>(goal.y * w + goal.x);
   const auto target_i = static_cast<std::uint32_t>(target.y * w + target.x);

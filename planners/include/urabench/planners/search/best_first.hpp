@@ -18,15 +18,6 @@
 
 namespace urabench::planners::search {
 
-// Open-list key of the A* core: f, ties to the smaller h. h is stored as float so that a heap entry
-// (key + id) is 16 bytes: ties only need to be broken consistently, not exactly.
-struct AStarKey {
-  double f;
-  float h;
-  // Non-short-circuit operators so the comparison compiles to flag arithmetic, not branches.
-  friend bool operator<(const AStarKey& a, const AStarKey& b) { return (a.f < b.f) | ((a.f == b.f) & (a.h < b.h)); }
-};
-
 // Radix of an A* key for RadixHeap: the bits of f (f >= 0) above the low DropBits. Keys that share
 // a radix pop LIFO, so f within 2^DropBits ulps counts as a tie. That is exact where rounding noise
 // is below the quantum and distinct f values are further apart: with step costs 1 and sqrt(2) and
@@ -35,7 +26,7 @@ struct AStarKey {
 // (2e-7 at f = 1000) and the noise of a sum of n steps at most n ulps (1e-9 at n = f = 2000).
 template <unsigned DropBits>
 struct AStarRadix {
-  std::uint64_t operator()(const AStarKey& k) const noexcept { return std::bit_cast<std::uint64_t>(k.f) >> DropBits; }
+  std::uint64_t operator()(const FKey& k) const noexcept { return std::bit_cast<std::uint64_t>(k.f) >> DropBits; }
 };
 inline constexpr unsigned kAStarRadixDropBits = 20;  // 2^20 ulp = 2^-32 relative; BM_AStarQueue: 0 bits 15.5, 20 bits 18.5 M/s
 
@@ -43,8 +34,8 @@ inline constexpr unsigned kAStarRadixDropBits = 20;  // 2^20 ulp = 2^-32 relativ
 // consistent heuristic: Dijkstra, octile, euclidean), the 4-ary indexed heap otherwise.
 // bench/queue_bench.cpp (BM_AStarQueue) compares them and the other queues on the A* trace.
 struct AStarOpenLists {
-  RadixHeap<AStarKey, AStarRadix<kAStarRadixDropBits>> monotone;
-  IndexedHeap<AStarKey, std::less<AStarKey>, 4> general;
+  RadixHeap<FKey, AStarRadix<kAStarRadixDropBits>> monotone;
+  IndexedHeap<FKey, std::less<FKey>, 4> general;
 };
 
 struct BestFirstOptions {

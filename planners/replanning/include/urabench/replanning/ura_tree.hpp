@@ -32,7 +32,8 @@ class UraTreeSearch {
 
  private:
   planners::search::GridWorkspace ws_;
-  planners::search::IndexedHeap<planners::search::FKey> open_;
+  // 4-ary, as URA*'s OPEN (planners::UraStar::OpenList).
+  planners::search::IndexedHeap<planners::search::FKey, std::less<planners::search::FKey>, 4> open_;
   std::vector<std::uint32_t> closed_, incons_;
   std::vector<std::uint8_t> in_incons_, expanded_ever_;
 };
