@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "urabench/core/neighbourhood.hpp"
 
@@ -52,6 +55,25 @@ void DStarLiteCore::seed(std::span<const double> seed_g) {
   }
 }
 
+template <class F>
+void DStarLiteCore::for_each_neighbour(std::uint32_t s, F&& f) const {
+  const int x = static_cast<int>(s % static_cast<std::uint32_t>(width_));
+  const int y = static_cast<int>(s / static_cast<std::uint32_t>(width_));
+  const bool interior = x > 0 && y > 0 && x < width_ - 1 && y < height_ - 1;
+  // Unrolled over the eight steps so that offsets and diagonality are constants.
+  const auto visit = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) __attribute__((always_inline)) {
+    constexpr core::Step step = kEightNeighbours[I];
+    if (!interior) {
+      const int nx = x + step.dx, ny = y + step.dy;
+      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) return;
+    }
+    f(static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * width_ + step.dx), step.diagonal());
+  };
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (visit(std::integral_constant<std::size_t, I>{}), ...);
+  }(std::make_index_sequence<kEightNeighbours.size()>{});
+}
+
 DStarKey DStarLiteCore::key(std::uint32_t s) const {
   const double m = std::min(g_[s], rhs_[s]);
   if (m == kInfinity) return {kInfinity, kInfinity};
@@ -59,16 +81,16 @@ DStarKey DStarLiteCore::key(std::uint32_t s) const {
   return {m + h_.evaluate(start_, c, start_goal_distance_) + km_, m};
 }
 
+DStarKey DStarLiteCore::start_key() const {
+  const std::uint32_t s = index(start_);
+  const double m = std::min(g_[s], rhs_[s]);
+  if (m == kInfinity) return {kInfinity, kInfinity};
+  return {m + 0.0 + km_, m};  // the same sum as key(s) with h = 0
+}
+
 double DStarLiteCore::best_successor(std::uint32_t s) const {
-  const int x = static_cast<int>(s % static_cast<std::uint32_t>(width_));
-  const int y = static_cast<int>(s / static_cast<std::uint32_t>(width_));
   double best = kInfinity;
-  for (const core::Step& step : kEightNeighbours) {
-    const int nx = x + step.dx, ny = y + step.dy;
-    if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
-    const auto t = static_cast<std::uint32_t>(ny * width_ + nx);
-    best = std::min(best, costs_->enter(t, step.diagonal()) + g_[t]);
-  }
+  for_each_neighbour(s, [&](std::uint32_t t, bool diagonal) { best = std::min(best, costs_->enter(t, diagonal) + g_[t]); });
   return best;
 }
 
@@ -137,7 +159,7 @@ void DStarLiteCore::next_closed() {
 
 void DStarLiteCore::expand_until_start_consistent() {
   const std::uint32_t start_i = index(start_);
-  while (!open_.empty() && (before_start(open_.top_key(), key(start_i)) || rhs_[start_i] > g_[start_i])) {
+  while (!open_.empty() && (before_start(open_.top_key(), start_key()) || rhs_[start_i] > g_[start_i])) {
     const std::uint32_t u = open_.top().id;
     const DStarKey k_old = open_.top_key();
     const DStarKey k_new = key(u);
@@ -146,8 +168,6 @@ void DStarLiteCore::expand_until_start_consistent() {
       continue;
     }
     ++expanded_;
-    const int ux = static_cast<int>(u % static_cast<std::uint32_t>(width_));
-    const int uy = static_cast<int>(u / static_cast<std::uint32_t>(width_));
     // Nothing can enter a blocked u, so no predecessor's rhs depends on g(u).
     const bool enterable = costs_->straight(u) != kInfinity || costs_->diagonal(u) != kInfinity;
     if (g_[u] > rhs_[u]) {
@@ -155,29 +175,24 @@ void DStarLiteCore::expand_until_start_consistent() {
       open_.remove(u);
       closed_[u] = search_;
       if (!enterable) continue;
-      for (const core::Step& step : kEightNeighbours) {
-        const int nx = ux + step.dx, ny = uy + step.dy;
-        if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
-        const auto s = static_cast<std::uint32_t>(ny * width_ + nx);
-        if (s == goal_i_) continue;
-        const double via = costs_->enter(u, step.diagonal()) + g_[u];
+      const double g_u = g_[u];
+      for_each_neighbour(u, [&](std::uint32_t s, bool diagonal) {
+        if (s == goal_i_) return;
+        const double via = costs_->enter(u, diagonal) + g_u;
         if (via < rhs_[s]) {
           rhs_[s] = via;
           update_vertex(s);
         }
-      }
+      });
     } else {
       const double g_old = g_[u];
       g_[u] = kInfinity;
       if (enterable) {
-        for (const core::Step& step : kEightNeighbours) {
-          const int nx = ux + step.dx, ny = uy + step.dy;
-          if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
-          const auto s = static_cast<std::uint32_t>(ny * width_ + nx);
-          if (s == goal_i_ || rhs_[s] != costs_->enter(u, step.diagonal()) + g_old) continue;
+        for_each_neighbour(u, [&](std::uint32_t s, bool diagonal) {
+          if (s == goal_i_ || rhs_[s] != costs_->enter(u, diagonal) + g_old) return;
           rhs_[s] = best_successor(s);
           update_vertex(s);
-        }
+        });
       }
       update_vertex(u);
     }

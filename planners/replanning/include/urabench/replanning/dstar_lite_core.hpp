@@ -95,10 +95,17 @@ class DStarLiteCore {
   std::string check_invariants(bool check_keys = true) const;
 
  private:
-  DStarKey key(std::uint32_t s) const;
-  double best_successor(std::uint32_t s) const;
+  // The per-expansion helpers are forced inline: out of line they took a quarter of URD*'s time.
+  [[gnu::always_inline]] inline DStarKey key(std::uint32_t s) const;
+  // key(start): h(s_start, s_start) = 0 for every heuristic, so no heuristic evaluation.
+  [[gnu::always_inline]] inline DStarKey start_key() const;
+  [[gnu::always_inline]] inline double best_successor(std::uint32_t s) const;
   std::optional<core::Cell> best_move(core::Cell from) const;
-  void update_vertex(std::uint32_t s);
+  [[gnu::always_inline]] inline void update_vertex(std::uint32_t s);
+  // Calls f(neighbour index, diagonal move) for the in-bounds 8-neighbours of s, in
+  // kEightNeighbours order; interior cells (almost all) skip the bounds tests.
+  template <class F>
+  [[gnu::always_inline]] inline void for_each_neighbour(std::uint32_t s, F&& f) const;
   bool closed(std::uint32_t s) const noexcept { return closed_[s] == search_; }
   void merge_incons();
   void next_closed();  // a new, empty CLOSED (none between searches)
