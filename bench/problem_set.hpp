@@ -1,7 +1,9 @@
 #pragma once
 // The fixed problems the planner benchmarks run: the first problems of the MRD test split with the
 // authors' start/goal points (datasets/problems/mrd-test-authors.csv) on maps from the simulated
-// probability source, or the synthetic test set when the MRD data is absent. The synthetic set
+// probability source, or the synthetic test set when the MRD data is absent. Each image's map is
+// drawn with the seed `urabench run` gives it under an experiment seed of 1 (experiments/paper.toml),
+// so a benchmark problem is the same case as in the paper run's records. The synthetic set
 // needs no data on disk, so the CI performance gate (scripts/perf-gate.sh) uses it always.
 #include <filesystem>
 #include <map>
@@ -12,6 +14,7 @@
 #include "urabench/datasets/dataset.hpp"
 #include "urabench/datasets/probability_source.hpp"
 #include "urabench/datasets/problems.hpp"
+#include "urabench/harness/runner.hpp"
 
 namespace urabench::bench {
 
@@ -48,7 +51,8 @@ inline ProblemSet load_problem_set(const std::string& set, std::size_t count) {
     if (out.scenes.contains(p.image)) continue;
     for (const ds::ImageRecord& r : listing) {
       if (r.stem != p.image || (!r.label && out.name != "synthetic")) continue;
-      out.scenes.emplace(p.image, source->load(r, p.grid_width, p.grid_height, 1));
+      const std::uint64_t seed = harness::case_seed(1, r.dataset, r.split, r.stem);
+      out.scenes.emplace(p.image, source->load(r, p.grid_width, p.grid_height, seed));
       chosen.push_back(p);
       break;
     }

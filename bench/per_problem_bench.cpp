@@ -1,0 +1,72 @@
+// Per-problem times over the whole MRD test split with the authors' start/goal points (49 problems;
+// the synthetic test set without ../shared), for comparing with the authors' Python, which is timed
+// one problem at a time (docs/benchmarks.md has the table). Each problem's time is its fastest of
+// the benchmark's iterations (noise on a shared machine only ever adds time); the counters are the
+// median, mean and maximum of those per-problem times, in milliseconds. Replanners: a full
+// traverse (initial plan, every sensing step and repair).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+#include "problem_set.hpp"
+#include "urabench/planners/registry.hpp"
+#include "urabench/replanning/registry.hpp"
+#include "urabench/replanning/simulate.hpp"
+
+namespace {
+
+using namespace urabench;
+
+const bench::ProblemSet& whole_split() {
+  static const bench::ProblemSet set = bench::load_problem_set("mrd", std::numeric_limits<std::size_t>::max());
+  return set;
+}
+
+void BM_PerProblem(benchmark::State& state, const char* planner_name) {
+  const bench::ProblemSet& set = whole_split();
+  state.SetLabel(set.name);
+  const bool replanner = !planners::is_static_planner(planner_name);
+  auto static_planner = replanner ? nullptr : planners::make_static_planner(planner_name);
+  auto dynamic_planner = replanner ? replanning::make_replanner(planner_name) : nullptr;
+  std::vector<double> fastest(set.problems.size(), std::numeric_limits<double>::infinity());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < set.problems.size(); ++i) {
+      const bench::BenchProblem& bp = set.problems[i];
+      const auto& p = bp.problem;
+      const auto t0 = std::chrono::steady_clock::now();
+      if (replanner) {
+        const replanning::ReplanningProblem rp{&bp.maps->probability, &bp.maps->ground_truth, p.start, p.goal};
+        benchmark::DoNotOptimize(replanning::simulate(rp, *dynamic_planner, {}).steps);
+      } else {
+        benchmark::DoNotOptimize(
+            static_planner->plan({&bp.maps->probability, p.start, p.goal, static_cast<std::uint64_t>(p.id + 1)}).cost);
+      }
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      fastest[i] = std::min(fastest[i], ms);
+    }
+  }
+  std::vector<double> sorted = fastest;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  state.counters["problems"] = static_cast<double>(n);
+  if (n == 0) return;
+  state.counters["median_ms"] = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  state.counters["mean_ms"] = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(n);
+  state.counters["max_ms"] = sorted.back();
+}
+
+// Three passes over the split: enough for a stable per-problem minimum, short enough to run often.
+#define URABENCH_PER_PROBLEM(id, name) \
+  BENCHMARK_CAPTURE(BM_PerProblem, id, name)->Iterations(3)->Unit(benchmark::kMillisecond)
+URABENCH_PER_PROBLEM(astar, "astar");
+URABENCH_PER_PROBLEM(rrtstar, "rrtstar");
+URABENCH_PER_PROBLEM(urastar, "urastar");
+URABENCH_PER_PROBLEM(dstarlite, "dstarlite");
+URABENCH_PER_PROBLEM(rrastar, "rrastar");
+URABENCH_PER_PROBLEM(urdstar, "urdstar");
+
+}  // namespace
