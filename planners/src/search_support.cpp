@@ -59,7 +59,7 @@ std::string to_string(HeuristicKind kind) {
 
 std::vector<core::Cell> trace_path(const GridWorkspace& ws, std::uint32_t goal, int width) {
   std::vector<core::Cell> path;
-  for (std::int32_t i = static_cast<std::int32_t>(goal); i != kNoParent; i = ws.parent[static_cast<std::size_t>(i)]) {
+  for (std::int32_t i = static_cast<std::int32_t>(goal); i != kNoParent; i = ws.cell[static_cast<std::size_t>(i)].parent) {
     path.push_back({i % width, i / width});
   }
   std::reverse(path.begin(), path.end());

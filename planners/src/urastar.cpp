@@ -51,7 +51,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
     ws.close(s);
     ++stats.expanded;
     const int sx = static_cast<int>(s % width), sy = static_cast<int>(s / width);
-    const double gs = c.g[s];
+    const double gs = c.cell[s].g;
     const bool interior = sx > 0 && sy > 0 && sx < model.width - 1 && sy < height - 1;
     // Unrolled over the eight steps so that offsets and step lengths are constants; interior cells
     // (almost all of them) skip the bounds tests.
@@ -64,9 +64,9 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
       const auto t = static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * model.width + step.dx);
       c.touch(t);
       const double gt = gs + model.cost(t, step.length);
-      if (!(gt < c.g[t])) return;
-      c.g[t] = gt;
-      c.parent[t] = static_cast<std::int32_t>(s);
+      if (!(gt < c.cell[t].g)) return;
+      c.cell[t].g = gt;
+      c.cell[t].parent = static_cast<std::int32_t>(s);
       ++stats.generated;
       if (ws.closed(t)) ws.add_incons(t);
       else open.push_or_update(t, model.key(gt, t, eps));
@@ -82,7 +82,7 @@ void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, const 
                        double eps) {
   for (const std::uint32_t s : ws.incons) open.push(s, FKey{0.0, 0.0f});  // real key set by rebuild
   const search::GridWorkspace& c = ws.cells;
-  open.rebuild([&](std::uint32_t s) { return model.key(c.g[s], s, eps); });
+  open.rebuild([&](std::uint32_t s) { return model.key(c.cell[s].g, s, eps); });
   ws.begin_pass();
 }
 
@@ -91,7 +91,7 @@ void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, const 
 double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, std::uint32_t goal,
                        std::vector<Cell>& path) {
   path.clear();
-  if (!ws.cells.touched(goal) || !std::isfinite(ws.cells.g[goal])) return std::numeric_limits<double>::infinity();
+  if (!ws.cells.touched(goal) || !std::isfinite(ws.cells.cell[goal].g)) return std::numeric_limits<double>::infinity();
   path = search::trace_path(ws.cells, goal, model.width);
   double cost = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) {
@@ -172,7 +172,7 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   open_.clear();
   ws_.begin_pass();
   ws_.cells.touch(start);
-  ws_.cells.g[start] = 0.0;
+  ws_.cells.cell[start].g = 0.0;
   open_.push(start, model.key(0.0, start, schedule.front()));
 
   PlanResult result;

@@ -29,13 +29,13 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
     const double dx = static_cast<int>(i % static_cast<std::uint32_t>(w)) - target.x;
     const double dy = static_cast<int>(i / static_cast<std::uint32_t>(w)) - target.y;
     const double hv = std::sqrt(dx * dx + dy * dy) - params.alpha * belief.probability(i);
-    return FKey{ws_.g[i] + eps * hv, static_cast<float>(hv)};
+    return FKey{ws_.cell[i].g + eps * hv, static_cast<float>(hv)};
   };
   const auto goal_i = static_cast<std::uint32_t>(goal.y * w + goal.x);
   const auto target_i = static_cast<std::uint32_t>(target.y * w + target.x);
   ws_.touch(goal_i);
   ws_.touch(target_i);
-  ws_.g[goal_i] = 0.0;
+  ws_.cell[goal_i].g = 0.0;
   open_.push(goal_i, priority(goal_i));
 
   while (true) {
@@ -54,10 +54,10 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
         if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
         const auto q = static_cast<std::uint32_t>(ny * w + nx);
         ws_.touch(q);
-        const double gq = ws_.g[s] + costs.enter(s, step.diagonal());
-        if (!(gq < ws_.g[q])) continue;
-        ws_.g[q] = gq;
-        ws_.parent[q] = static_cast<std::int32_t>(s);
+        const double gq = ws_.cell[s].g + costs.enter(s, step.diagonal());
+        if (!(gq < ws_.cell[q].g)) continue;
+        ws_.cell[q].g = gq;
+        ws_.cell[q].parent = static_cast<std::int32_t>(s);
         if (ws_.heap_pos[q] != kClosed) {
           open_.push_or_update(q, priority(q));
         } else if (!in_incons_[q]) {
@@ -81,7 +81,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
 
   g_out.assign(n, kInfinity);
   for (std::size_t i = 0; i < n; ++i) {
-    if (expanded_ever_[i]) g_out[i] = ws_.g[i];
+    if (expanded_ever_[i]) g_out[i] = ws_.cell[i].g;
   }
   return expanded;
 }

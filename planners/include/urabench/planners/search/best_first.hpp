@@ -68,7 +68,7 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
     return result;
   }
   ws.touch(start_i);
-  ws.g[start_i] = 0.0;
+  ws.cell[start_i].g = 0.0;
   const double h0 = h(start.x, start.y);
   open.push(start_i, {options.weight * h0, static_cast<float>(h0)});
   ++result.stats.generated;
@@ -94,15 +94,15 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
     if (s == goal_i) break;
     const int sx = static_cast<int>(s % static_cast<std::uint32_t>(width));
     const int sy = static_cast<int>(s / static_cast<std::uint32_t>(width));
-    const double gs = ws.g[s];
+    const double gs = ws.cell[s].g;
     const auto relax = [&](std::uint32_t t, int nx, int ny, double step_length) __attribute__((always_inline)) {
       ws.touch(t);
       const std::int32_t pos = ws.heap_pos[t];
       if (pos == kClosed) return;
       const double gt = gs + model.cost(t, step_length);
-      if (gt < ws.g[t]) {
-        ws.g[t] = gt;
-        ws.parent[t] = static_cast<std::int32_t>(s);
+      if (gt < ws.cell[t].g) {
+        ws.cell[t].g = gt;
+        ws.cell[t].parent = static_cast<std::int32_t>(s);
         ++result.stats.generated;
         if (pos == kInLifo) return;  // already due for expansion; it will use the new g
         const double ht = h(nx, ny);
@@ -137,7 +137,7 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
   }
   if (ws.touched(goal_i) && ws.heap_pos[goal_i] == kClosed) {
     result.reached_goal = true;
-    result.cost = ws.g[goal_i];
+    result.cost = ws.cell[goal_i].g;
     result.path = trace_path(ws, goal_i, width);
   } else {
     result.failure = "no path in the planner's map";

@@ -14,44 +14,50 @@ namespace urabench::planners::search {
 inline constexpr std::int32_t kClosed = -2;  // heap position of an expanded state
 inline constexpr std::int32_t kNoParent = -1;
 
+// What a search keeps per cell besides its queue slot, in one 16-byte record: a relaxation reads
+// the stamp and g of a neighbour and writes g and the parent together, so one cache line serves all
+// three (separate arrays cost three lines per neighbour and left A* cache-bound).
+struct SearchCell {
+  double g;
+  std::int32_t parent;
+  std::uint32_t stamp;
+};
+static_assert(sizeof(SearchCell) == 16);
+
 struct GridWorkspace {
-  std::vector<double> g;
-  std::vector<std::int32_t> parent;
-  std::vector<std::int32_t> heap_pos;  // >= 0 queued, kNotQueued, or kClosed
-  std::vector<std::uint32_t> stamp;
+  std::vector<SearchCell> cell;
+  std::vector<std::int32_t> heap_pos;  // >= 0 queued, kNotQueued, or kClosed (the queues index it)
   std::uint32_t generation = 0;
   std::vector<std::uint32_t> lifo;  // scratch stack of the A* core's immediate expansion
 
   // Makes room for n cells and starts a new search.
   void begin(std::size_t n) {
-    if (stamp.size() != n) {
-      g.assign(n, 0.0);
-      parent.assign(n, kNoParent);
+    if (cell.size() != n) {
+      cell.assign(n, SearchCell{0.0, kNoParent, 0});
       heap_pos.assign(n, kNotQueued);
-      stamp.assign(n, 0);
       generation = 0;
     }
     if (++generation == 0) {  // wrapped: invalidate everything once every 2^32 searches
-      std::fill(stamp.begin(), stamp.end(), 0);
+      for (SearchCell& c : cell) c.stamp = 0;
       generation = 1;
     }
   }
   // Initialises cell i for this search if it has not been touched yet.
   void touch(std::uint32_t i) {
-    if (stamp[i] != generation) {
-      stamp[i] = generation;
-      g[i] = std::numeric_limits<double>::infinity();
-      parent[i] = kNoParent;
+    SearchCell& c = cell[i];
+    if (c.stamp != generation) {
+      c.stamp = generation;
+      c.g = std::numeric_limits<double>::infinity();
+      c.parent = kNoParent;
       heap_pos[i] = kNotQueued;
     }
   }
-  bool touched(std::uint32_t i) const { return stamp[i] == generation; }
+  bool touched(std::uint32_t i) const { return cell[i].stamp == generation; }
   double g_of(std::uint32_t i) const {
-    return touched(i) ? g[i] : std::numeric_limits<double>::infinity();
+    return touched(i) ? cell[i].g : std::numeric_limits<double>::infinity();
   }
   std::size_t bytes() const {
-    return g.capacity() * sizeof(double) + parent.capacity() * sizeof(std::int32_t) +
-           heap_pos.capacity() * sizeof(std::int32_t) + stamp.capacity() * sizeof(std::uint32_t);
+    return cell.capacity() * sizeof(SearchCell) + heap_pos.capacity() * sizeof(std::int32_t);
   }
 };
 
