@@ -28,7 +28,9 @@ class RayCastSensor {
                    std::vector<std::uint32_t>& changed) const;
 
   // The same, and also marks every observed cell in `seen` (one flag per cell, owned by the caller
-  // because the sensor keeps no state), adding first observations to `newly_seen`.
+  // because the sensor keeps no state), adding first observations to `newly_seen`. Cells already
+  // marked are taken to hold their true state in `belief` (as this scan leaves them) and are not
+  // revealed again: the caller must not write the belief of a seen cell otherwise.
   std::size_t scan(Cell robot, const core::BinaryGrid& ground_truth, BeliefMap& belief,
                    std::vector<std::uint32_t>& changed, std::vector<std::uint8_t>& seen,
                    std::uint64_t& newly_seen) const;
