@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -65,6 +66,39 @@ TEST(RayCastSensor, RevealsExactlyWhatABruteForceRayWalkReveals) {
       const std::set<std::size_t> got(changed.begin() + 1, changed.end());
       ASSERT_EQ(got.size(), changed.size() - 1) << "a changed cell was reported twice";
       ASSERT_EQ(got, expected_changed) << "seed " << seed;
+    }
+  }
+}
+
+// The simulation's scan skips cells it has seen before; along a walk it must leave the same belief
+// and report the same changes, in the same order, as the plain scan (checked above against brute
+// force), and count exactly the cells observed for the first time.
+TEST(RayCastSensor, SeenCellsSkippedChangeNothing) {
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    std::mt19937_64 rng(seed);
+    const int w = 20 + static_cast<int>(seed % 50), h = 16 + static_cast<int>(seed % 41);
+    const auto world = testing_support::random_world(seed, w, h);
+    const int radius = std::vector<int>{1, 3, 7, 12, 40}[seed % 5];  // disks inside and across the border
+    const RayCastSensor sensor(radius, std::vector<int>{8, 90, 500}[seed % 3]);
+    BeliefMap plain(world.prediction, {seed % 2 ? BeliefKind::free : BeliefKind::threshold, 0.5f});
+    BeliefMap skipping = plain;
+    std::vector<std::uint8_t> seen(world.truth.size(), 0);
+    std::set<std::size_t> observed;
+    std::uint64_t newly_seen = 0;
+    Cell robot{static_cast<int>(rng() % static_cast<unsigned>(w)), static_cast<int>(rng() % static_cast<unsigned>(h))};
+    for (int step = 0; step < 40; ++step) {
+      std::vector<std::uint32_t> a, b;
+      sensor.scan(robot, world.truth, plain, a);
+      sensor.scan(robot, world.truth, skipping, b, seen, newly_seen);
+      ASSERT_EQ(a, b) << "seed " << seed << " step " << step;
+      for (const std::size_t i : brute_force_seen(robot, world.truth, radius, sensor.rays())) observed.insert(i);
+      ASSERT_EQ(newly_seen, observed.size()) << "seed " << seed << " step " << step;
+      robot.x = std::clamp(robot.x + static_cast<int>(rng() % 3) - 1, 0, w - 1);
+      robot.y = std::clamp(robot.y + static_cast<int>(rng() % 3) - 1, 0, h - 1);
+    }
+    for (std::size_t i = 0; i < plain.size(); ++i) {
+      ASSERT_EQ(plain.probability(i), skipping.probability(i)) << "seed " << seed;
+      ASSERT_EQ(plain.blocked(i), skipping.blocked(i)) << "seed " << seed;
     }
   }
 }
