@@ -69,7 +69,7 @@ struct [[gnu::packed]] FKey {
   double f;
   float h;
   // Short-circuit on purpose: f alone decides almost every comparison, and a branch-free form
-  // (f<, f==, h< always evaluated) measured 4 % slower on URA*'s heap.
+  // (f<, f==, h< always evaluated) measured about 5 % slower on URA*'s heap.
   friend bool operator<(const FKey& a, const FKey& b) { return a.f < b.f || (a.f == b.f && a.h < b.h); }
 };
 static_assert(sizeof(FKey) == 12);
