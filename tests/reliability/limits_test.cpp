@@ -54,15 +54,17 @@ TEST_F(Limits, TimeBudgetStopsSchedulingReportsTheRestAndResumeFinishes) {
   const auto config = write_slow_experiment(dir_);
   const auto out = dir_ / "out";
   const std::string run = "run --quiet --threads 1 --config " + config.string() + " --out " + out.string();
-  const auto r = testing::run_urabench(run + " --time-budget 0.5");
+  // The run takes ~2-4 s on one thread here (scene generation, D* Lite traverses); a budget of a
+  // tenth of that keeps the test meaningful on a machine several times faster.
+  const auto r = testing::run_urabench(run + " --time-budget 0.2");
   EXPECT_EQ(r.status, 1) << r.out;
   const auto records = analysis::read_records_jsonl((out / "records.jsonl").string());
   const auto manifest = nlohmann::json::parse(std::ifstream(out / "manifest.json"));
   const auto not_run = manifest["cases"]["not_run"].get<std::size_t>();
-  EXPECT_GT(not_run, 0u) << "the experiment finished within 0.5 s; make it slower";
+  EXPECT_GT(not_run, 0u) << "the experiment finished within 0.2 s; make it slower";
   EXPECT_EQ(records.size() + not_run, kSlowExperimentCases);
   EXPECT_EQ(manifest["status"], "incomplete (time budget spent)");
-  EXPECT_THAT(r.out, AllOf(HasSubstr("time budget of 0.5 s spent: " + std::to_string(not_run) + " case(s) not run"),
+  EXPECT_THAT(r.out, AllOf(HasSubstr("time budget of 0.2 s spent: " + std::to_string(not_run) + " case(s) not run"),
                            HasSubstr("--resume")));
   if (!records.empty()) {
     EXPECT_THAT(r.out, HasSubstr("s more at this run's rate"));
