@@ -1,7 +1,7 @@
 // The open-list queues (indexed binary and 4-ary heaps, std::priority_queue with lazy deletion, the
 // indexed radix heap) against a std::set of (key, id) on random operation sequences, and the A*
-// core with every queue against the independent Dijkstra oracle. Also: the A* search loop does not
-// allocate once its workspace has grown (a counting global operator new).
+// core with every queue against the independent Dijkstra oracle. Also: the A* and URA* search loops do
+// not allocate once their workspaces have grown (a counting global operator new).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -14,6 +14,7 @@
 
 #include "support/oracles.hpp"
 #include "urabench/planners/astar.hpp"
+#include "urabench/planners/urastar.hpp"
 #include "urabench/planners/search/best_first.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
 #include "urabench/planners/search/lazy_queue.hpp"
@@ -202,6 +203,27 @@ TEST(Queues, AStarDoesNotAllocateInsideTheSearchLoop) {
     // Workspace within the 32 bytes per cell budget (queues included).
     EXPECT_LE(r.stats.workspace_bytes, 200u * 200u * 32u) << heuristic;
   }
+}
+
+// URA* allocates between passes only (each pass's path is traced and the best one copied out), never
+// inside a pass's expansion loop: the count is bounded by the passes and the path length, whatever
+// the number of expansions.
+TEST(Queues, UraStarAllocatesOnlyBetweenPasses) {
+  core::ProbabilityGrid m = testing::random_probability_map(200, 200, 5, 1);
+  UraStar urastar("urastar", UraStarParams{});
+  const PlanningProblem p{&m, {0, 0}, {199, 199}, 0};
+  ASSERT_TRUE(urastar.plan(p).reached_goal);
+  const std::size_t before = g_allocations.load();
+  const PlanResult r = urastar.plan(p);
+  const std::size_t during = g_allocations.load() - before;
+  const auto passes = r.passes.size();
+  ASSERT_GE(passes, 2u);
+  ASSERT_GT(r.stats.expanded, 2000u);
+  // Per pass: the traced path (grows by doubling) and a copy of it; plus the pass list and first path.
+  // (Earlier passes may return longer paths than the last: +6 leaves room for that.)
+  const auto per_pass = static_cast<std::size_t>(std::log2(static_cast<double>(r.path.size()))) + 6;
+  EXPECT_LE(during, passes * per_pass + 8) << r.stats.expanded << " expansions";
+  EXPECT_LE(r.stats.workspace_bytes, 200u * 200u * 32u);
 }
 
 }  // namespace
