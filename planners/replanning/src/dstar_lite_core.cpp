@@ -151,7 +151,7 @@ void DStarLiteCore::compute_shortest_path() {
 }
 
 void DStarLiteCore::next_closed() {
-  if (++search_ == 0) {  // wrapped: forget every stamp once every 2^32 searches
+  if (++search_ == 0) {  // wrapped: forget every stamp once every 2^16 searches (a cheap fill)
     std::fill(closed_.begin(), closed_.end(), 0);
     search_ = 1;
   }
@@ -169,7 +169,7 @@ void DStarLiteCore::expand_until_start_consistent() {
     }
     ++expanded_;
     // Nothing can enter a blocked u, so no predecessor's rhs depends on g(u).
-    const bool enterable = costs_->straight(u) != kInfinity || costs_->diagonal(u) != kInfinity;
+    const bool enterable = !costs_->blocked(u);
     if (g_[u] > rhs_[u]) {
       g_[u] = rhs_[u];
       open_.remove(u);
@@ -268,7 +268,7 @@ std::vector<Cell> DStarLiteCore::path() const {
 
 std::size_t DStarLiteCore::bytes() const noexcept {
   return (g_.capacity() + rhs_.capacity()) * sizeof(double) + heap_pos_.capacity() * sizeof(std::int32_t) +
-         open_.capacity_bytes() + (closed_.capacity() + incons_.capacity()) * sizeof(std::uint32_t) +
+         open_.capacity_bytes() + closed_.capacity() * sizeof(std::uint16_t) + incons_.capacity() * sizeof(std::uint32_t) +
          in_incons_.capacity();
 }
 

@@ -57,7 +57,7 @@ void RraStar::search() {
     const std::uint32_t p = open_.pop();
     heap_pos_[p] = kClosed;
     ++expanded_;
-    if (costs_.straight(p) == kInfinity && costs_.diagonal(p) == kInfinity) continue;  // nothing enters p
+    if (costs_.blocked(p)) continue;  // nothing enters p
     const int px = static_cast<int>(p % static_cast<std::uint32_t>(width_));
     const int py = static_cast<int>(p / static_cast<std::uint32_t>(width_));
     for (const core::Step& step : core::kEightNeighbours) {

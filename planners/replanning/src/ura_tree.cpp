@@ -46,7 +46,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
       closed_.push_back(s);
       expanded_ever_[s] = 1;
       ++expanded;
-      if (costs.straight(s) == kInfinity && costs.diagonal(s) == kInfinity) continue;  // nothing enters s
+      if (costs.blocked(s)) continue;  // nothing enters s
       const int sx = static_cast<int>(s % static_cast<std::uint32_t>(w));
       const int sy = static_cast<int>(s / static_cast<std::uint32_t>(w));
       for (const core::Step& step : core::kEightNeighbours) {

@@ -126,8 +126,8 @@ class DStarLiteCore {
   bool merge_pending_ = false;  // INCONS joins OPEN at the next search
   // CLOSED of the current search as stamps (no clearing between searches); INCONS as a list with
   // a membership flag.
-  std::vector<std::uint32_t> closed_;
-  std::uint32_t search_ = 0;
+  std::vector<std::uint16_t> closed_;  // 2 bytes a cell keep D* Lite within 32 bytes per cell
+  std::uint16_t search_ = 0;
   std::vector<std::uint32_t> incons_;
   std::vector<std::uint8_t> in_incons_;
   std::uint64_t expanded_ = 0;

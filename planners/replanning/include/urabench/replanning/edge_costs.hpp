@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "urabench/core/neighbourhood.hpp"
 #include "urabench/replanning/belief.hpp"
 
 namespace urabench::replanning {
@@ -26,29 +27,42 @@ struct CostModel {
   double straight_step = 1.0;
   double diagonal_step = 1.1;
 
+  // The cost of entering cell i is base + step: base is what depends on the cell (infinity when it
+  // is blocked, 1 - M(i) for `uncertainty`, 0 for `length`), step what depends on the move.
+  double base_cost(const BeliefMap& belief, std::size_t i) const;
+  double straight_term() const noexcept { return kind == Kind::length ? 1.0 : straight_step; }
+  double diagonal_term() const noexcept { return kind == Kind::length ? core::kSqrt2 : diagonal_step; }
   // {straight, diagonal} cost of entering cell i.
-  std::pair<double, double> enter_costs(const BeliefMap& belief, std::size_t i) const;
+  std::pair<double, double> enter_costs(const BeliefMap& belief, std::size_t i) const {
+    const double base = base_cost(belief, i);
+    return {base + straight_term(), base + diagonal_term()};
+  }
 };
 
-// Per-cell costs of entering a cell by a straight and by a diagonal move, kept as flat arrays so
-// that the search loops read them without recomputing, and so that a repair still knows the old
-// cost of a cell whose belief just changed.
+// Per-cell costs of entering a cell, kept as a flat array so that the search loops read them
+// without recomputing, and so that a repair still knows the old cost of a cell whose belief just
+// changed. One double per cell (the base cost; the two step terms are per model), so both costs of
+// a cell are exactly enter_costs(): base + 1.0 and base + sqrt(2) are what the length model
+// computed when it stored the two costs, 1 - M + step what the uncertainty model did.
 class EdgeCosts {
  public:
   void build(const BeliefMap& belief, const CostModel& model);
   // Recomputes cell i from the belief; returns the old {straight, diagonal} costs.
   std::pair<double, double> refresh(const BeliefMap& belief, const CostModel& model, std::size_t i);
 
-  double straight(std::size_t i) const noexcept { return straight_[i]; }
-  double diagonal(std::size_t i) const noexcept { return diagonal_[i]; }
+  double straight(std::size_t i) const noexcept { return base_[i] + straight_; }
+  double diagonal(std::size_t i) const noexcept { return base_[i] + diagonal_; }
   double enter(std::size_t i, bool diagonal_move) const noexcept {
-    return diagonal_move ? diagonal_[i] : straight_[i];
+    return base_[i] + (diagonal_move ? diagonal_ : straight_);
   }
-  std::size_t bytes() const noexcept { return (straight_.capacity() + diagonal_.capacity()) * sizeof(double); }
+  // Nothing can enter cell i (its belief is an obstacle).
+  bool blocked(std::size_t i) const noexcept { return base_[i] == kInfinity; }
+  std::size_t bytes() const noexcept { return base_.capacity() * sizeof(double); }
 
  private:
-  std::vector<double> straight_;
-  std::vector<double> diagonal_;
+  std::vector<double> base_;
+  double straight_ = 1.0;
+  double diagonal_ = core::kSqrt2;
 };
 
 }  // namespace urabench::replanning
