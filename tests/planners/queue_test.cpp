@@ -4,14 +4,12 @@
 // not allocate once their workspaces have grown (a counting global operator new).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <map>
-#include <new>
 #include <random>
 #include <set>
 
+#include "support/counting_new.hpp"
 #include "support/oracles.hpp"
 #include "urabench/planners/astar.hpp"
 #include "urabench/planners/urastar.hpp"
@@ -19,21 +17,6 @@
 #include "urabench/planners/search/indexed_heap.hpp"
 #include "urabench/planners/search/lazy_queue.hpp"
 #include "urabench/planners/search/radix_heap.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}  // namespace
-
-// Counts every allocation of this test binary; the test below reads the count around a plan.
-// GCC pairs the replaced operators with malloc/free as if they were the built-in ones and warns.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace urabench::planners::search {
 namespace {
@@ -194,9 +177,9 @@ TEST(Queues, AStarDoesNotAllocateInsideTheSearchLoop) {
     AStar astar("astar", AStarParams{.threshold = 0.45f, .heuristic = parse_heuristic(heuristic)});
     const PlanningProblem p{&m, {0, 0}, {199, 199}, 0};
     ASSERT_TRUE(astar.plan(p).reached_goal) << heuristic;
-    const std::size_t before = g_allocations.load();
+    const std::size_t before = testing::allocation_count.load();
     const PlanResult r = astar.plan(p);
-    const std::size_t during = g_allocations.load() - before;
+    const std::size_t during = testing::allocation_count.load() - before;
     ASSERT_GT(r.stats.expanded, 300u) << heuristic;
     // The path vector grows by doubling: at most log2(path length) + 2 allocations.
     EXPECT_LE(during, static_cast<std::size_t>(std::log2(static_cast<double>(r.path.size()))) + 2) << heuristic;
@@ -213,9 +196,9 @@ TEST(Queues, UraStarAllocatesOnlyBetweenPasses) {
   UraStar urastar("urastar", UraStarParams{});
   const PlanningProblem p{&m, {0, 0}, {199, 199}, 0};
   ASSERT_TRUE(urastar.plan(p).reached_goal);
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = testing::allocation_count.load();
   const PlanResult r = urastar.plan(p);
-  const std::size_t during = g_allocations.load() - before;
+  const std::size_t during = testing::allocation_count.load() - before;
   const auto passes = r.passes.size();
   ASSERT_GE(passes, 2u);
   ASSERT_GT(r.stats.expanded, 2000u);

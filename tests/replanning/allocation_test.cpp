@@ -4,28 +4,13 @@
 // replaced global operator new, so this test has a binary of its own.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <string>
 #include <vector>
 
 #include "replan_support.hpp"
+#include "support/counting_new.hpp"
 #include "urabench/replanning/ray_cast_sensor.hpp"
 #include "urabench/replanning/registry.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}  // namespace
-
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace urabench::replanning {
 namespace {
@@ -57,9 +42,9 @@ Traverse traverse(Replanner& replanner, const testing_support::World& world) {
     replanner.move_to(robot);
     changed.clear();
     sensor.scan(robot, world.truth, belief, changed, seen, revealed);
-    const std::size_t before = g_allocations.load();
+    const std::size_t before = urabench::testing::allocation_count.load();
     replanner.update(changed);
-    t.allocations_in_update += g_allocations.load() - before;
+    t.allocations_in_update += urabench::testing::allocation_count.load() - before;
     t.updates_with_changes += changed.empty() ? 0 : 1;
   }
   t.expansions = replanner.expansions() - after_initial;
