@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <utility>
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/neighbourhood.hpp"
@@ -52,16 +51,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
     ++stats.expanded;
     const int sx = static_cast<int>(s % width), sy = static_cast<int>(s / width);
     const double gs = c.cell[s].g;
-    const bool interior = sx > 0 && sy > 0 && sx < model.width - 1 && sy < height - 1;
-    // Unrolled over the eight steps so that offsets and step lengths are constants; interior cells
-    // (almost all of them) skip the bounds tests.
-    const auto visit = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) __attribute__((always_inline)) {
-      constexpr core::Step step = core::kEightNeighbours[I];
-      if (!interior) {
-        const int nx = sx + step.dx, ny = sy + step.dy;
-        if (nx < 0 || ny < 0 || nx >= model.width || ny >= height) return;
-      }
-      const auto t = static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * model.width + step.dx);
+    const auto relax = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
       c.touch(t);
       const double gt = gs + model.cost(t, step.length);
       if (!(gt < c.cell[t].g)) return;
@@ -71,9 +61,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
       if (ws.closed(t)) ws.add_incons(t);
       else open.push_or_update(t, model.key(gt, t, eps));
     };
-    [&]<std::size_t... I>(std::index_sequence<I...>) {
-      (visit(std::integral_constant<std::size_t, I>{}), ...);
-    }(std::make_index_sequence<core::kEightNeighbours.size()>{});
+    core::for_each_neighbour_index(s, sx, sy, model.width, height, relax);
   }
 }
 

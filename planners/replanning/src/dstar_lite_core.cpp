@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
-#include <utility>
 
 #include "urabench/core/neighbourhood.hpp"
 
@@ -59,19 +57,10 @@ template <class F>
 void DStarLiteCore::for_each_neighbour(std::uint32_t s, F&& f) const {
   const int x = static_cast<int>(s % static_cast<std::uint32_t>(width_));
   const int y = static_cast<int>(s / static_cast<std::uint32_t>(width_));
-  const bool interior = x > 0 && y > 0 && x < width_ - 1 && y < height_ - 1;
-  // Unrolled over the eight steps so that offsets and diagonality are constants.
-  const auto visit = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) __attribute__((always_inline)) {
-    constexpr core::Step step = kEightNeighbours[I];
-    if (!interior) {
-      const int nx = x + step.dx, ny = y + step.dy;
-      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) return;
-    }
-    f(static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * width_ + step.dx), step.diagonal());
+  const auto visit = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
+    f(t, step.diagonal());
   };
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (visit(std::integral_constant<std::size_t, I>{}), ...);
-  }(std::make_index_sequence<kEightNeighbours.size()>{});
+  core::for_each_neighbour_index(s, x, y, width_, height_, visit);
 }
 
 DStarKey DStarLiteCore::key(std::uint32_t s) const {

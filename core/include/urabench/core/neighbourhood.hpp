@@ -3,7 +3,10 @@
 // length sqrt(2), with an optional rule against cutting corners.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <numbers>
+#include <type_traits>
+#include <utility>
 
 #include "urabench/core/cell.hpp"
 
@@ -44,6 +47,28 @@ inline void for_each_neighbour(Cell c, int width, int height, CornerCutting corn
     }
     visit(n, s);
   }
+}
+
+// The search loops' form: calls visit(t, step) for each in-bounds 8-neighbour t (a flat index) of
+// the cell s = (x, y) of a width x height grid, in kEightNeighbours order. Unrolled over the eight
+// steps, so that once inlined every offset, length and diagonality is a constant; interior cells
+// (almost all of them) skip the bounds tests. Nothing is tested for passability. Give `visit`
+// __attribute__((always_inline)): it is expanded eight times.
+template <class Visit>
+[[gnu::always_inline]] inline void for_each_neighbour_index(std::uint32_t s, int x, int y, int width,
+                                                            int height, Visit&& visit) {
+  const bool interior = x > 0 && y > 0 && x < width - 1 && y < height - 1;
+  const auto one = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) __attribute__((always_inline)) {
+    constexpr Step step = kEightNeighbours[I];
+    if (!interior) {
+      const int nx = x + step.dx, ny = y + step.dy;
+      if (nx < 0 || ny < 0 || nx >= width || ny >= height) return;
+    }
+    visit(static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * width + step.dx), step);
+  };
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (one(std::integral_constant<std::size_t, I>{}), ...);
+  }(std::make_index_sequence<kEightNeighbours.size()>{});
 }
 
 // Octile distance: the exact shortest 8-connected path length on an obstacle-free grid.

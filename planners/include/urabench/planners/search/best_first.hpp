@@ -6,8 +6,6 @@
 // parameters so the hot loop is specialised per heuristic and per queue (Warthog's policy style).
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
 #include "urabench/core/neighbourhood.hpp"
@@ -116,24 +114,16 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
         }
       }
     };
-    const bool interior = sx > 0 && sy > 0 && sx < width - 1 && sy < height - 1;
-    // Unrolled over the eight steps so that offsets and step lengths are constants.
-    const auto visit = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) {
-      constexpr core::Step step = core::kEightNeighbours[I];
-      const int nx = sx + step.dx, ny = sy + step.dy;
-      // Interior cells (almost all of them) have all eight neighbours in bounds.
-      if (!interior && (nx < 0 || ny < 0 || nx >= width || ny >= height)) return;
-      const auto t = static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * width + step.dx);
+    const auto visit = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
       if (!model.passable(t)) return;
+      const int nx = sx + step.dx, ny = sy + step.dy;
       if (step.diagonal() && options.corners == core::CornerCutting::forbidden &&
           (!passable_xy(nx, sy) || !passable_xy(sx, ny))) {
         return;
       }
       relax(t, nx, ny, step.length);
     };
-    [&]<std::size_t... I>(std::index_sequence<I...>) {
-      (visit(std::integral_constant<std::size_t, I>{}), ...);
-    }(std::make_index_sequence<core::kEightNeighbours.size()>{});
+    core::for_each_neighbour_index(s, sx, sy, width, height, visit);
   }
   if (ws.touched(goal_i) && ws.heap_pos[goal_i] == kClosed) {
     result.reached_goal = true;
