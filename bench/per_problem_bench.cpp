@@ -36,14 +36,11 @@ void BM_PerProblem(benchmark::State& state, const char* planner_name) {
   for (auto _ : state) {
     for (std::size_t i = 0; i < set.problems.size(); ++i) {
       const bench::BenchProblem& bp = set.problems[i];
-      const auto& p = bp.problem;
       const auto t0 = std::chrono::steady_clock::now();
       if (replanner) {
-        const replanning::ReplanningProblem rp{&bp.maps->probability, &bp.maps->ground_truth, p.start, p.goal};
-        benchmark::DoNotOptimize(replanning::simulate(rp, *dynamic_planner, {}).steps);
+        benchmark::DoNotOptimize(replanning::simulate(bench::replanning_problem(bp), *dynamic_planner, {}).steps);
       } else {
-        benchmark::DoNotOptimize(
-            static_planner->plan({&bp.maps->probability, p.start, p.goal, static_cast<std::uint64_t>(p.id + 1)}).cost);
+        benchmark::DoNotOptimize(static_planner->plan(bench::planning_problem(bp)).cost);
       }
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       fastest[i] = std::min(fastest[i], ms);

@@ -79,17 +79,15 @@ void BM_ProblemSet(benchmark::State& state, const char* set_name, const char* pl
   for (auto _ : state) {
     expanded = generated = cost = replans = reached = seconds = 0;
     for (const bench::BenchProblem& bp : set.problems) {
-      const auto& p = bp.problem;
       if (replanner) {
-        const replanning::ReplanningProblem rp{&bp.maps->probability, &bp.maps->ground_truth, p.start, p.goal};
-        const auto r = replanning::simulate(rp, *dynamic_planner, {});
+        const auto r = replanning::simulate(bench::replanning_problem(bp), *dynamic_planner, {});
         expanded += static_cast<double>(r.initial_expanded + r.replan_expanded);
         replans += static_cast<double>(r.replans);
         cost += static_cast<double>(r.steps);
         reached += r.reached_goal ? 1 : 0;
         seconds += r.initial_seconds + r.replan_seconds;
       } else {
-        const auto r = static_planner->plan({&bp.maps->probability, p.start, p.goal, static_cast<std::uint64_t>(p.id + 1)});
+        const auto r = static_planner->plan(bench::planning_problem(bp));
         expanded += static_cast<double>(r.stats.expanded);
         generated += static_cast<double>(r.stats.generated);
         cost += r.reached_goal ? r.cost : 0.0;

@@ -15,6 +15,8 @@
 #include "urabench/datasets/probability_source.hpp"
 #include "urabench/datasets/problems.hpp"
 #include "urabench/harness/runner.hpp"
+#include "urabench/planners/planner.hpp"
+#include "urabench/replanning/simulate.hpp"
 
 namespace urabench::bench {
 
@@ -28,6 +30,15 @@ struct ProblemSet {
   std::map<std::string, datasets::SceneMaps> scenes;
   std::vector<BenchProblem> problems;
 };
+
+// The planner inputs of a benchmark problem, built in one place so every benchmark runs the same
+// case (a sampling planner's seed is the problem id + 1).
+inline planners::PlanningProblem planning_problem(const BenchProblem& bp) {
+  return {&bp.maps->probability, bp.problem.start, bp.problem.goal, static_cast<std::uint64_t>(bp.problem.id + 1)};
+}
+inline replanning::ReplanningProblem replanning_problem(const BenchProblem& bp) {
+  return {&bp.maps->probability, &bp.maps->ground_truth, bp.problem.start, bp.problem.goal};
+}
 
 #ifndef URABENCH_SOURCE_DIR
 #define URABENCH_SOURCE_DIR "."
