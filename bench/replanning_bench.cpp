@@ -56,6 +56,7 @@ void BM_ReplannerTraverse(benchmark::State& state, const char* name, const char*
     median = repairs[repairs.size() / 2];
   }
   state.counters["reached_goal"] = r.reached_goal ? 1.0 : 0.0;
+  state.counters["bytes_per_cell"] = static_cast<double>(planner->workspace_bytes()) / static_cast<double>(truth.size());
   state.counters["steps"] = static_cast<double>(r.steps);
   state.counters["replans"] = static_cast<double>(r.replans);
   state.counters["tree_resets"] = static_cast<double>(r.tree_resets);

@@ -10,7 +10,6 @@
 #include "bench_maps.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/planners/registry.hpp"
-#include "urabench/replanning/dstar_lite.hpp"
 #include "urabench/replanning/registry.hpp"
 
 namespace {
@@ -60,8 +59,7 @@ void BM_ScalingDStarLite(benchmark::State& state) {
     benchmark::DoNotOptimize(planner->current_cost());
   }
   state.counters["cells"] = static_cast<double>(side) * side;
-  state.counters["bytes_per_cell"] =
-      static_cast<double>(dynamic_cast<const replanning::DStarLite&>(*planner).workspace_bytes()) / (static_cast<double>(side) * side);
+  state.counters["bytes_per_cell"] = static_cast<double>(planner->workspace_bytes()) / (static_cast<double>(side) * side);
   state.counters["expanded"] = static_cast<double>(planner->expansions());
   state.counters["expansions_per_s"] = benchmark::Counter(
       static_cast<double>(planner->expansions()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

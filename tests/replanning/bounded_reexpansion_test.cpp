@@ -41,7 +41,7 @@ struct TwinCores {
     }
     for (const std::uint32_t i : cells) {
       if (!belief.reveal(i, false)) continue;
-      const auto [s, d] = costs.refresh(belief, model, i);
+      const auto [s, d] = costs.refresh(belief, i);
       plain.cost_changed(i, s, d);
       bounded.cost_changed(i, s, d);
     }

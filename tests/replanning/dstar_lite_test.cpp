@@ -27,11 +27,51 @@ struct Fixture {
   void set(Cell c, bool traversable) {
     const auto i = static_cast<std::uint32_t>(belief.probability_grid().index(c));
     if (!belief.reveal(i, traversable)) return;
-    const auto [s, d] = costs.refresh(belief, model, i);
+    const auto [s, d] = costs.refresh(belief, i);
     core.cost_changed(i, s, d);
   }
   double oracle() const { return testing_support::belief_distance(belief, OracleCost::length, core.start(), goal); }
 };
+
+// EdgeCosts stores 4 bytes a cell and derives the costs from them: they must be bit for bit what
+// CostModel::enter_costs computes from the belief (D* Lite's rhs bookkeeping compares them exactly),
+// after build and after refreshes, for both models, with blocked cells and arbitrary M.
+TEST(EdgeCosts, EqualCostModelBitForBitAfterBuildAndRefresh) {
+  core::ProbabilityGrid prediction(37, 23);
+  std::uint64_t state = 12345;
+  const auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<float>(state >> 40) / static_cast<float>(1u << 24);  // [0, 1), all 24 bits used
+  };
+  for (std::size_t i = 0; i < prediction.size(); ++i) prediction.at(i) = next();
+  prediction.at(0) = 0.0f;
+  prediction.at(1) = 1.0f;
+  prediction.at(2) = 1e-30f;
+  for (const CostModel model : {CostModel{}, CostModel{CostModel::Kind::uncertainty, 1.0, 1.1},
+                                CostModel{CostModel::Kind::uncertainty, 0.3, 0.7}}) {
+    for (const BeliefKind kind : {BeliefKind::probability, BeliefKind::threshold, BeliefKind::free}) {
+      BeliefMap belief(prediction, {kind, 0.5f});
+      EdgeCosts costs;
+      costs.build(belief, model);
+      const auto expect_exact = [&](const char* when) {
+        for (std::size_t i = 0; i < belief.size(); ++i) {
+          const auto [straight, diagonal] = model.enter_costs(belief, i);
+          ASSERT_EQ(costs.straight(i), straight) << when << " cell " << i;
+          ASSERT_EQ(costs.diagonal(i), diagonal) << when << " cell " << i;
+          ASSERT_EQ(costs.enter(i, true), diagonal) << when << " cell " << i;
+          ASSERT_EQ(costs.blocked(i), belief.blocked(i)) << when << " cell " << i;
+        }
+      };
+      expect_exact("after build");
+      for (std::size_t i = 0; i < belief.size(); i += 3) {
+        const auto before = model.enter_costs(belief, i);
+        belief.reveal(i, i % 2 == 0);
+        EXPECT_EQ(costs.refresh(belief, i), before);
+      }
+      expect_exact("after refresh");
+    }
+  }
+}
 
 TEST(DStarLiteCore, InvariantCheckHoldsAfterSearchAndCatchesAnUnreportedChange) {
   Fixture f;
@@ -42,7 +82,7 @@ TEST(DStarLiteCore, InvariantCheckHoldsAfterSearchAndCatchesAnUnreportedChange) 
   ASSERT_GT(path.size(), 3u);
   const auto i = static_cast<std::uint32_t>(f.belief.probability_grid().index(path[2]));
   f.belief.reveal(i, false);
-  f.costs.refresh(f.belief, f.model, i);
+  f.costs.refresh(f.belief, i);
   EXPECT_NE(f.core.check_invariants().find("rhs"), std::string::npos);
 }
 

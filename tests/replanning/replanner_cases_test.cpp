@@ -143,6 +143,21 @@ TEST_P(EveryReplanner, DeterministicAndReusable) {
   }
 }
 
+// The memory budget of issue 6: at most 32 bytes a cell over a whole traverse (the peak: buffers
+// only grow). The lower bound keeps the count honest: every replanner holds at least one double
+// of cost-to-goal and one of edge cost per cell.
+TEST_P(EveryReplanner, WorkspaceWithin32BytesPerCell) {
+  const auto world = testing_support::random_world(7, 150, 120);
+  SimulationOptions o;
+  o.sensor_radius = 10;
+  o.sensor_rays = 180;
+  auto planner = make();
+  simulate({&world.prediction, &world.truth, world.start, world.goal}, *planner, o);
+  const double per_cell = static_cast<double>(planner->workspace_bytes()) / static_cast<double>(world.truth.size());
+  EXPECT_LE(per_cell, 32.0);
+  EXPECT_GE(per_cell, 16.0);
+}
+
 TEST_P(EveryReplanner, BadProblemsAreInputErrors) {
   Map m = open_map(8, 8);
   core::BinaryGrid small(4, 4, 1);

@@ -39,7 +39,7 @@ void DStarLite::update(std::span<const std::uint32_t> changed) {
   if (changed.empty()) return;
   core_.begin_cost_changes();
   for (const std::uint32_t v : changed) {
-    const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, model_, v);
+    const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, v);
     core_.cost_changed(v, old_straight, old_diagonal);
   }
   search();

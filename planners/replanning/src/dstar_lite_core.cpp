@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "urabench/core/neighbourhood.hpp"
 
@@ -30,23 +31,29 @@ void DStarLiteCore::initialise(int width, int height, Cell start, Cell goal, con
   heap_pos_.assign(n, planners::search::kNotQueued);
   open_.bind(&heap_pos_);
   open_.clear();
-  closed_.assign(n, 0);
+  marks_.assign(n, 0);
   search_ = 1;
   incons_.clear();
-  in_incons_.assign(n, 0);
   merge_pending_ = false;
   rhs_[goal_i_] = 0.0;
   open_.push(goal_i_, key(goal_i_));
 }
 
-void DStarLiteCore::seed(std::span<const double> seed_g) {
+DStarLiteCore::TreeWorkspace DStarLiteCore::lend_tree_workspace() {
+  open_.clear();  // the goal initialise() queued; seed_from_tree() queues what it needs
+  return {g_, heap_pos_, marks_};
+}
+
+void DStarLiteCore::seed_from_tree() {
+  // The borrowed positions and marks are D* Lite's queue index, CLOSED and INCONS again.
+  std::fill(heap_pos_.begin(), heap_pos_.end(), planners::search::kNotQueued);
+  std::fill(marks_.begin(), marks_.end(), 0);
+  search_ = 1;
   open_.clear();
-  for (const std::uint32_t s : incons_) in_incons_[s] = 0;
   incons_.clear();
   merge_pending_ = false;
   km_ = 0.0;
   last_ = start_;
-  std::copy(seed_g.begin(), seed_g.end(), g_.begin());
   for (std::uint32_t i = 0; i < g_.size(); ++i) {
     rhs_[i] = i == goal_i_ ? 0.0 : best_successor(i);
     if (g_[i] != rhs_[i]) open_.push(i, key(i));
@@ -65,16 +72,16 @@ void DStarLiteCore::for_each_neighbour(std::uint32_t s, F&& f) const {
 
 DStarKey DStarLiteCore::key(std::uint32_t s) const {
   const double m = std::min(g_[s], rhs_[s]);
-  if (m == kInfinity) return {kInfinity, kInfinity};
+  if (m == kInfinity) return {kInfinity, std::numeric_limits<float>::infinity()};
   const Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
-  return {m + h_.evaluate(start_, c, start_goal_distance_) + km_, m};
+  return {m + h_.evaluate(start_, c, start_goal_distance_) + km_, static_cast<float>(m)};
 }
 
 DStarKey DStarLiteCore::start_key() const {
   const std::uint32_t s = index(start_);
   const double m = std::min(g_[s], rhs_[s]);
-  if (m == kInfinity) return {kInfinity, kInfinity};
-  return {m + 0.0 + km_, m};  // the same sum as key(s) with h = 0
+  if (m == kInfinity) return {kInfinity, std::numeric_limits<float>::infinity()};
+  return {m + 0.0 + km_, static_cast<float>(m)};  // the same sum as key(s) with h = 0
 }
 
 double DStarLiteCore::best_successor(std::uint32_t s) const {
@@ -90,8 +97,8 @@ void DStarLiteCore::update_vertex(std::uint32_t s) {
     // AD*: a closed state that became overconsistent waits for the next search. The robot's own
     // state is exempt, or the search could not end with it consistent.
     open_.remove(s);
-    if (!in_incons_[s]) {
-      in_incons_[s] = 1;
+    if (!in_incons(s)) {
+      marks_[s] |= kInIncons;
       incons_.push_back(s);
     }
   } else {
@@ -103,7 +110,7 @@ void DStarLiteCore::merge_incons() {
   if (!merge_pending_) return;
   merge_pending_ = false;
   for (const std::uint32_t s : incons_) {
-    in_incons_[s] = 0;
+    marks_[s] &= kStampMask;
     if (g_[s] != rhs_[s] && !open_.contains(s)) open_.push(s, key(s));
   }
   incons_.clear();
@@ -140,8 +147,8 @@ void DStarLiteCore::compute_shortest_path() {
 }
 
 void DStarLiteCore::next_closed() {
-  if (++search_ == 0) {  // wrapped: forget every stamp once every 2^16 searches (a cheap fill)
-    std::fill(closed_.begin(), closed_.end(), 0);
+  if (++search_ > kStampMask) {  // wrapped: forget every stamp once every 127 searches (a cheap sweep)
+    for (std::uint8_t& m : marks_) m &= kInIncons;
     search_ = 1;
   }
 }
@@ -162,7 +169,7 @@ void DStarLiteCore::expand_until_start_consistent() {
     if (g_[u] > rhs_[u]) {
       g_[u] = rhs_[u];
       open_.remove(u);
-      closed_[u] = search_;
+      marks_[u] = static_cast<std::uint8_t>((marks_[u] & kInIncons) | search_);
       if (!enterable) continue;
       const double g_u = g_[u];
       for_each_neighbour(u, [&](std::uint32_t s, bool diagonal) {
@@ -257,8 +264,7 @@ std::vector<Cell> DStarLiteCore::path() const {
 
 std::size_t DStarLiteCore::bytes() const noexcept {
   return (g_.capacity() + rhs_.capacity()) * sizeof(double) + heap_pos_.capacity() * sizeof(std::int32_t) +
-         open_.capacity_bytes() + closed_.capacity() * sizeof(std::uint16_t) + incons_.capacity() * sizeof(std::uint32_t) +
-         in_incons_.capacity();
+         open_.capacity_bytes() + marks_.capacity() + incons_.capacity() * sizeof(std::uint32_t);
 }
 
 std::string DStarLiteCore::check_invariants(bool check_keys) const {
@@ -271,7 +277,7 @@ std::string DStarLiteCore::check_invariants(bool check_keys) const {
     }
     const bool queued = heap_pos_[i] >= 0;
     // A consistent cell may keep a stale INCONS flag; merge_incons skips it.
-    const bool waiting = !queued && in_incons_[i] != 0 && g_[i] != rhs_[i];
+    const bool waiting = !queued && in_incons(i) && g_[i] != rhs_[i];
     if ((queued || waiting) != (g_[i] != rhs_[i])) {
       return fmt::format("cell {}: g {} rhs {} but {}", i, g_[i], rhs_[i], queued ? "queued" : "not queued");
     }
@@ -284,7 +290,7 @@ std::string DStarLiteCore::check_invariants(bool check_keys) const {
     if (queued && check_keys &&
         (below(key(i).k1, open_.key_of(i).k1) || (close(key(i).k1, open_.key_of(i).k1) && below(key(i).k2, open_.key_of(i).k2)))) {
       const DStarKey k = open_.key_of(i), now = key(i);
-      return fmt::format("cell {}: queued key ({}, {}) above its current key ({}, {})", i, k.k1, k.k2, now.k1, now.k2);
+      return fmt::format("cell {}: queued key ({}, {}) above its current key ({}, {})", i, double{k.k1}, double{k.k2}, double{now.k1}, double{now.k2});
     }
   }
   return {};

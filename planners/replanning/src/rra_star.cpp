@@ -42,7 +42,7 @@ void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
   costs_.build(belief, model_);
   g_.assign(belief.size(), kInfinity);
   heap_pos_.assign(belief.size(), kNotQueued);
-  tree_.reset(belief.size());
+  tree_.reset(width_, height_);
   open_.bind(&heap_pos_);
   open_.clear();
   const std::uint32_t goal_i = index(goal);
@@ -97,7 +97,7 @@ void RraStar::update(std::span<const std::uint32_t> changed) {
   if (changed.empty()) return;
   removed_.clear();
   for (const std::uint32_t v : changed) {
-    const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, model_, v);
+    const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, v);
     const double new_straight = costs_.straight(v), new_diagonal = costs_.diagonal(v);
     // Paths entering v got dearer: everything below v in the tree is no longer justified.
     if (new_straight > old_straight || new_diagonal > old_diagonal) cut_below(v);
@@ -116,6 +116,11 @@ void RraStar::update(std::span<const std::uint32_t> changed) {
   }
   open_.rebuild([&](std::uint32_t s) { return key(s); });  // the robot moved: new heuristic target
   search();
+}
+
+std::size_t RraStar::workspace_bytes() const {
+  return costs_.bytes() + g_.capacity() * sizeof(double) + heap_pos_.capacity() * sizeof(std::int32_t) + tree_.bytes() +
+         open_.capacity_bytes() + removed_.capacity() * sizeof(std::uint32_t);
 }
 
 std::optional<core::Cell> RraStar::next_step() const {

@@ -75,21 +75,19 @@ void UrdStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
   replans_ = resets_ = tree_expanded_ = 0;
   core_base_ = core_.expanded();
   costs_.build(belief, model_);
-  visited_.assign(belief.size(), 0);
-  epoch_ = 0;
   build_tree(start);
 }
 
 void UrdStar::build_tree(core::Cell from) {
   robot_ = from;
-  ++epoch_;
-  visited_[static_cast<std::size_t>(from.y) * static_cast<std::size_t>(belief_->width()) + static_cast<std::size_t>(from.x)] = epoch_;
+  visited_.assign(belief_->size(), false);  // n / 8 bytes, once per reset (each rebuilds a tree, O(n))
+  visited_[static_cast<std::size_t>(from.y) * static_cast<std::size_t>(belief_->width()) + static_cast<std::size_t>(from.x)] = true;
   moves_without_new_cell_ = 0;
   recent_count_ = 0;
   core_.initialise(belief_->width(), belief_->height(), from, goal_, &costs_, heuristic());
   core_.set_bounded_reexpansion(params_.bounded_reexpansion);
-  tree_expanded_ += ura_.build(*belief_, costs_, from, goal_, params_.tree, seed_g_);
-  core_.seed(seed_g_);
+  tree_expanded_ += ura_.build(*belief_, costs_, from, goal_, params_.tree, core_.lend_tree_workspace());
+  core_.seed_from_tree();
   search();  // Algorithm 3 line 5: ComputeShortestPath from the URA* tree
 }
 
@@ -106,8 +104,8 @@ void UrdStar::search() {
 
 void UrdStar::move_to(core::Cell robot) {
   const auto i = static_cast<std::size_t>(robot.y) * static_cast<std::size_t>(belief_->width()) + static_cast<std::size_t>(robot.x);
-  if (visited_[i] != epoch_) {
-    visited_[i] = epoch_;
+  if (!visited_[i]) {
+    visited_[i] = true;
     moves_without_new_cell_ = 0;
   } else {
     ++moves_without_new_cell_;
@@ -117,6 +115,10 @@ void UrdStar::move_to(core::Cell robot) {
   recent_count_ = std::min<std::uint32_t>(recent_count_ + 1, 4);
   robot_ = robot;
   core_.move_start(robot);
+}
+
+std::size_t UrdStar::workspace_bytes() const {
+  return core_.bytes() + ura_.bytes() + costs_.bytes() + visited_.capacity() / 8;
 }
 
 bool UrdStar::stalled() const {
@@ -137,7 +139,7 @@ void UrdStar::update(std::span<const std::uint32_t> changed) {
   if (!changed.empty()) {
     core_.begin_cost_changes();
     for (const std::uint32_t v : changed) {
-      const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, model_, v);
+      const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, v);
       core_.cost_changed(v, old_straight, old_diagonal);
     }
     count_replan();

@@ -36,8 +36,8 @@ class DStarLite final : public Replanner {
   std::uint64_t expansions() const override { return core_.expanded() - expanded_before_; }
 
   const DStarLiteCore& core() const noexcept { return core_; }
-  // Peak memory of the search: g, rhs, queue, CLOSED/INCONS and the per-cell edge costs.
-  std::size_t workspace_bytes() const noexcept { return core_.bytes() + costs_.bytes(); }
+  // g, rhs, queue, CLOSED/INCONS and the per-cell edge costs.
+  std::size_t workspace_bytes() const override { return core_.bytes() + costs_.bytes(); }
 
  private:
   void search();

@@ -36,13 +36,19 @@
 
 namespace urabench::replanning {
 
-struct DStarKey {
+// k2 = min(g, rhs) only breaks ties between equal k1, so it is kept as a float: a queue entry is
+// 16 bytes instead of 24 (URD*'s queue holds up to a quarter of the grid). Rounding is monotone,
+// so the order of two keys is kept or becomes a tie, and only for k2 within float precision of
+// each other, never for a cell and its successor (they differ by a move's cost). On the 147 MRD
+// traverses of D* Lite and URD* every expansion count is the same as with a double k2.
+struct [[gnu::packed]] DStarKey {
   double k1;
-  double k2;
+  float k2;
   friend bool operator<(const DStarKey& a, const DStarKey& b) {
     return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2);
   }
 };
+static_assert(sizeof(DStarKey) == 12);
 
 class DStarLiteCore {
  public:
@@ -50,9 +56,18 @@ class DStarLiteCore {
   // `costs` must outlive the search and be refreshed by the caller before cost_changed().
   void initialise(int width, int height, core::Cell start, core::Cell goal, const EdgeCosts* costs,
                   const ReplanHeuristic& heuristic);
-  // Replaces every g by seed_g (infinity: not in the tree), recomputes every rhs from it and
-  // queues exactly the locally inconsistent cells; k_m restarts at 0 from the current start.
-  void seed(std::span<const double> seed_g);
+  // URD*'s seeding, in place, so that URD* holds one set of per-cell arrays rather than a tree's
+  // and D* Lite's: right after initialise(), a tree search borrows the core's own arrays as its
+  // workspace and leaves its cost-to-goal in g; then seed_from_tree() takes that g as the seed.
+  struct TreeWorkspace {
+    std::vector<double>& g;                // infinity everywhere on loan; on return, the seed g
+    std::vector<std::int32_t>& positions;  // kNotQueued everywhere on loan; anything on return
+    std::vector<std::uint8_t>& marks;      // 0 everywhere on loan; anything on return
+  };
+  TreeWorkspace lend_tree_workspace();
+  // Takes g as the seed (infinity: not in the tree), recomputes every rhs from it and queues
+  // exactly the locally inconsistent cells; k_m restarts at 0 from the current start.
+  void seed_from_tree();
 
   void compute_shortest_path();
   // AD*'s CLOSED / INCONS bookkeeping (see the header comment); off by default (plain D* Lite).
@@ -106,7 +121,8 @@ class DStarLiteCore {
   // kEightNeighbours order; interior cells (almost all) skip the bounds tests.
   template <class F>
   [[gnu::always_inline]] inline void for_each_neighbour(std::uint32_t s, F&& f) const;
-  bool closed(std::uint32_t s) const noexcept { return closed_[s] == search_; }
+  bool closed(std::uint32_t s) const noexcept { return (marks_[s] & kStampMask) == search_; }
+  bool in_incons(std::uint32_t s) const noexcept { return (marks_[s] & kInIncons) != 0; }
   void merge_incons();
   void next_closed();  // a new, empty CLOSED (none between searches)
   void expand_until_start_consistent();
@@ -124,12 +140,12 @@ class DStarLiteCore {
   planners::search::IndexedHeap<DStarKey> open_;
   bool bounded_ = false;
   bool merge_pending_ = false;  // INCONS joins OPEN at the next search
-  // CLOSED of the current search as stamps (no clearing between searches); INCONS as a list with
-  // a membership flag.
-  std::vector<std::uint16_t> closed_;  // 2 bytes a cell keep D* Lite within 32 bytes per cell
-  std::uint16_t search_ = 0;
+  // One byte a cell: CLOSED of the current search as a 7-bit stamp (no clearing between searches,
+  // a sweep every 127), and the INCONS membership flag of the list incons_.
+  static constexpr std::uint8_t kStampMask = 0x7f, kInIncons = 0x80;
+  std::vector<std::uint8_t> marks_;
+  std::uint8_t search_ = 1;
   std::vector<std::uint32_t> incons_;
-  std::vector<std::uint8_t> in_incons_;
   std::uint64_t expanded_ = 0;
 };
 

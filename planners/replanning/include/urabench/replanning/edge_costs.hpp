@@ -41,26 +41,34 @@ struct CostModel {
 
 // Per-cell costs of entering a cell, kept as a flat array so that the search loops read them
 // without recomputing, and so that a repair still knows the old cost of a cell whose belief just
-// changed. One double per cell (the base cost; the two step terms are per model), so both costs of
-// a cell are exactly enter_costs(): base + 1.0 and base + sqrt(2) are what the length model
-// computed when it stored the two costs, 1 - M + step what the uncertainty model did.
+// changed. Four bytes a cell: the float the base cost is derived from (0 or infinity for the length
+// model; M, or -infinity when blocked, for the uncertainty model, whose base is 1 - M), so every
+// cost is exactly enter_costs(): offset + scale * x with (offset, scale) = (0, 1) or (1, -1) is
+// x or 1 - x without rounding, and the step terms are per model.
 class EdgeCosts {
  public:
   void build(const BeliefMap& belief, const CostModel& model);
-  // Recomputes cell i from the belief; returns the old {straight, diagonal} costs.
-  std::pair<double, double> refresh(const BeliefMap& belief, const CostModel& model, std::size_t i);
+  // Recomputes cell i from the belief, in the model of the last build(); returns the old
+  // {straight, diagonal} costs.
+  std::pair<double, double> refresh(const BeliefMap& belief, std::size_t i);
 
-  double straight(std::size_t i) const noexcept { return base_[i] + straight_; }
-  double diagonal(std::size_t i) const noexcept { return base_[i] + diagonal_; }
+  // CostModel::base_cost of cell i, as it was at the last build() or refresh().
+  double base(std::size_t i) const noexcept { return offset_ + scale_ * static_cast<double>(encoded_[i]); }
+  double straight(std::size_t i) const noexcept { return base(i) + straight_; }
+  double diagonal(std::size_t i) const noexcept { return base(i) + diagonal_; }
   double enter(std::size_t i, bool diagonal_move) const noexcept {
-    return base_[i] + (diagonal_move ? diagonal_ : straight_);
+    return base(i) + (diagonal_move ? diagonal_ : straight_);
   }
   // Nothing can enter cell i (its belief is an obstacle).
-  bool blocked(std::size_t i) const noexcept { return base_[i] == kInfinity; }
-  std::size_t bytes() const noexcept { return base_.capacity() * sizeof(double); }
+  bool blocked(std::size_t i) const noexcept { return base(i) == kInfinity; }
+  std::size_t bytes() const noexcept { return encoded_.capacity() * sizeof(float); }
 
  private:
-  std::vector<double> base_;
+  float encode(const BeliefMap& belief, std::size_t i) const;
+
+  std::vector<float> encoded_;
+  CostModel::Kind kind_ = CostModel::Kind::length;
+  double offset_ = 0.0, scale_ = 1.0;
   double straight_ = 1.0;
   double diagonal_ = core::kSqrt2;
 };

@@ -2,6 +2,7 @@
 // The interface of the replanners (RRA*, D* Lite, URD*), shaped after SBPL's incremental planners:
 // the shared run loop (simulate.hpp) owns the robot, the belief and the sensor; a replanner only
 // builds a plan, hears that the robot moved and which cells changed, and says where to step next.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -42,6 +43,9 @@ class Replanner {
   // expanded), and URD*'s tree resets.
   virtual std::uint64_t expansions() const = 0;
   virtual std::uint64_t tree_resets() const { return 0; }
+  // Peak memory of the planner's search state since initialise (per-cell arrays, queues, edge
+  // costs; not the belief, which the run loop owns), for the <= 32 bytes-per-cell budget.
+  virtual std::size_t workspace_bytes() const = 0;
 };
 
 }  // namespace urabench::replanning

@@ -42,6 +42,7 @@ class RraStar final : public Replanner {
   std::vector<core::Cell> current_path() const override;
   double current_cost() const override { return g_[index(robot_)]; }
   std::uint64_t expansions() const override { return expanded_; }
+  std::size_t workspace_bytes() const override;
 
  private:
   std::uint32_t index(core::Cell c) const { return static_cast<std::uint32_t>(c.y * width_ + c.x); }

@@ -7,12 +7,17 @@
 // pass. A pass ends when the target's own priority is the smallest (the ARA* test
 // f(target) > min f(OPEN), with the same f for the target). Edge costs are URD*'s, from EdgeCosts,
 // so the tree and every later D* Lite repair use one cost model.
+//
+// The search runs in the D* Lite core's per-cell arrays (DStarLiteCore::lend_tree_workspace): its
+// g is the core's g, its queue index the core's, its CLOSED / INCONS / expanded flags the core's
+// per-cell marks. Only OPEN and the INCONS list are the tree's own.
 #include <cstdint>
 #include <vector>
 
 #include "urabench/planners/search/grid_workspace.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
 #include "urabench/replanning/belief.hpp"
+#include "urabench/replanning/dstar_lite_core.hpp"
 #include "urabench/replanning/edge_costs.hpp"
 
 namespace urabench::replanning {
@@ -25,17 +30,16 @@ struct UraTreeParams {
 
 class UraTreeSearch {
  public:
-  // Fills g_out (one value per cell): the cost to the goal of every cell the search expanded,
-  // infinity elsewhere. Returns the number of expansions (over all passes).
+  // Leaves in ws.g the cost to the goal of every cell the search expanded, infinity elsewhere.
+  // Returns the number of expansions (over all passes).
   std::uint64_t build(const BeliefMap& belief, const EdgeCosts& costs, core::Cell target, core::Cell goal,
-                      const UraTreeParams& params, std::vector<double>& g_out);
+                      const UraTreeParams& params, const DStarLiteCore::TreeWorkspace& ws);
+  std::size_t bytes() const noexcept { return open_.capacity_bytes() + incons_.capacity() * sizeof(std::uint32_t); }
 
  private:
-  planners::search::GridWorkspace ws_;
   // 4-ary, as URA*'s OPEN (planners::UraStar::OpenList).
   planners::search::IndexedHeap<planners::search::FKey, std::less<planners::search::FKey>, 4> open_;
-  std::vector<std::uint32_t> closed_, incons_;
-  std::vector<std::uint8_t> in_incons_, expanded_ever_;
+  std::vector<std::uint32_t> incons_;
 };
 
 }  // namespace urabench::replanning

@@ -65,6 +65,8 @@ class UrdStar final : public Replanner {
   double current_cost() const override { return core_.start_cost(); }
   std::uint64_t expansions() const override { return tree_expanded_ + core_.expanded() - core_base_; }
   std::uint64_t tree_resets() const override { return resets_; }
+  // D* Lite's arrays (the tree borrows them), the tree's OPEN, the edge costs, the visited bits.
+  std::size_t workspace_bytes() const override;
 
   double gamma() const noexcept { return gamma_; }
   const DStarLiteCore& core() const noexcept { return core_; }
@@ -81,16 +83,14 @@ class UrdStar final : public Replanner {
   CostModel model_{};
   const BeliefMap* belief_ = nullptr;
   EdgeCosts costs_;
-  UraTreeSearch ura_;
-  std::vector<double> seed_g_;
+  UraTreeSearch ura_;  // runs in core_'s arrays
   DStarLiteCore core_;
   core::Cell goal_{}, robot_{};
   double gamma_ = core::kSqrt2;
   bool reset_since_gamma_change_ = false;
   std::uint64_t replans_ = 0, resets_ = 0, tree_expanded_ = 0, core_base_ = 0;
-  // Progress detection: cells visited since the last reset (epoch stamps), the last four cells.
-  std::vector<std::uint32_t> visited_;
-  std::uint32_t epoch_ = 0;
+  // Progress detection: cells visited since the last reset (one bit a cell), the last four cells.
+  std::vector<bool> visited_;
   std::uint32_t moves_without_new_cell_ = 0;
   std::array<core::Cell, 4> recent_{};
   std::uint32_t recent_count_ = 0;
