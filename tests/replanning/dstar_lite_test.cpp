@@ -41,7 +41,8 @@ TEST(EdgeCosts, EqualCostModelBitForBitAfterBuildAndRefresh) {
   std::uint64_t state = 12345;
   const auto next = [&] {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<float>(state >> 40) / static_cast<float>(1u << 24);  // [0, 1), all 24 bits used
+    const float u = static_cast<float>(state >> 40) / static_cast<float>(1u << 24);
+    return u * u * u;  // [0, 1), many below 0.5 with bits below 2^-24, where 1 - M is not a float
   };
   for (std::size_t i = 0; i < prediction.size(); ++i) prediction.at(i) = next();
   prediction.at(0) = 0.0f;
