@@ -171,10 +171,11 @@ void DStarLiteCore::expand_until_start_consistent() {
       open_.remove(u);
       marks_[u] = static_cast<std::uint8_t>((marks_[u] & kInIncons) | search_);
       if (!enterable) continue;
-      const double g_u = g_[u];
-      for_each_neighbour(u, [&](std::uint32_t s, bool diagonal) {
+      // c(s, u) + g(u) for a straight and a diagonal move into u, the same sums as enter() + g.
+      const double via_straight = costs_->straight(u) + g_[u], via_diagonal = costs_->diagonal(u) + g_[u];
+      for_each_neighbour(u, [&](std::uint32_t s, bool diagonal) __attribute__((always_inline)) {
         if (s == goal_i_) return;
-        const double via = costs_->enter(u, diagonal) + g_u;
+        const double via = diagonal ? via_diagonal : via_straight;
         if (via < rhs_[s]) {
           rhs_[s] = via;
           update_vertex(s);
@@ -184,8 +185,9 @@ void DStarLiteCore::expand_until_start_consistent() {
       const double g_old = g_[u];
       g_[u] = kInfinity;
       if (enterable) {
+        const double via_straight = costs_->straight(u) + g_old, via_diagonal = costs_->diagonal(u) + g_old;
         for_each_neighbour(u, [&](std::uint32_t s, bool diagonal) {
-          if (s == goal_i_ || rhs_[s] != costs_->enter(u, diagonal) + g_old) return;
+          if (s == goal_i_ || rhs_[s] != (diagonal ? via_diagonal : via_straight)) return;
           rhs_[s] = best_successor(s);
           update_vertex(s);
         });
