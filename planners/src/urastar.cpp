@@ -68,7 +68,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
 // Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.
 void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, const UraModel& model,
                        double eps) {
-  for (const std::uint32_t s : ws.incons) open.push(s, FKey{0.0, 0.0f});  // real key set by rebuild
+  for (const std::uint32_t s : ws.incons) open.push_unordered(s, FKey{});  // the key is set by rebuild
   const search::GridWorkspace& c = ws.cells;
   open.rebuild([&](std::uint32_t s) { return model.key(c.cell[s].g, s, eps); });
   ws.begin_pass();

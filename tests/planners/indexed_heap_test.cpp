@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 #include <set>
@@ -57,6 +58,35 @@ TEST(IndexedHeap, RebuildRestoresOrderAfterRekeying) {
   heap.rebuild([](std::uint32_t id) { return 100.0 - id; });
   ASSERT_TRUE(heap.valid());
   for (std::uint32_t expected = 99; heap.size() > 0; --expected) EXPECT_EQ(heap.pop(), expected);
+}
+
+// ARA*'s OPEN u INCONS: ids appended unordered after ordinary pushes and pops, then one rebuild
+// with new keys must give a valid heap (positions included) that pops in the new key order.
+TEST(IndexedHeap, PushUnorderedThenRebuildPopsInKeyOrder) {
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    std::vector<std::int32_t> pos(500, kNotQueued);
+    IndexedHeap<double, std::less<double>, 4> heap(&pos);
+    std::uint64_t state = seed;
+    const auto next = [&] {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      return static_cast<std::uint32_t>(state >> 33);
+    };
+    std::vector<double> key(500);
+    for (std::uint32_t id = 0; id < 300; ++id) heap.push(id, static_cast<double>(next() % 1000));
+    for (int k = 0; k < 50; ++k) heap.pop();
+    for (std::uint32_t id = 300; id < 500; ++id) heap.push_unordered(id, 0.0);
+    for (double& k : key) k = static_cast<double>(next() % 100);  // many ties
+    heap.rebuild([&](std::uint32_t id) { return key[id]; });
+    ASSERT_TRUE(heap.valid()) << "seed " << seed;
+    std::vector<double> expected;
+    for (const auto& e : heap.entries()) expected.push_back(key[e.id]);
+    std::sort(expected.begin(), expected.end());
+    for (const double k : expected) {
+      const std::uint32_t id = heap.pop();
+      ASSERT_EQ(key[id], k) << "seed " << seed;
+      ASSERT_EQ(pos[id], kNotQueued);
+    }
+  }
 }
 
 TEST(IndexedHeap, ClearResetsPositions) {

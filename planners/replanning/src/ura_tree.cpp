@@ -68,7 +68,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
     for (std::uint8_t& m : mark) m &= static_cast<std::uint8_t>(~kClosedInPass);
     for (const std::uint32_t q : incons_) {
       mark[q] &= static_cast<std::uint8_t>(~kInIncons);
-      if (!open_.contains(q)) open_.push(q, priority(q));
+      if (!open_.contains(q)) open_.push_unordered(q, FKey{});  // the key is set by rebuild
     }
     incons_.clear();
     open_.rebuild(priority);

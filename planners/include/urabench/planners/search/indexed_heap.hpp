@@ -46,6 +46,14 @@ class IndexedHeap {
     sift_up(heap_.size() - 1);
   }
 
+  // Appends id without restoring heap order, for a batch of insertions that a rebuild() follows
+  // (ARA*'s OPEN u INCONS): O(1) instead of a sift-up each; pop() and top() are wrong until then.
+  void push_unordered(std::uint32_t id, const Key& key) {
+    assert((*pos_)[id] < 0);
+    (*pos_)[id] = static_cast<std::int32_t>(heap_.size());
+    heap_.push_back({key, id});
+  }
+
   // Inserts id, or moves it to `key` when it is already queued.
   void push_or_update(std::uint32_t id, const Key& key) {
     const std::int32_t p = (*pos_)[id];
@@ -93,12 +101,12 @@ class IndexedHeap {
     heap_.clear();
   }
 
-  // Recomputes every key with rekey(id) and restores heap order in O(n) (ARA*'s "update all priorities").
+  // Recomputes every key with rekey(id) and restores heap order in O(n) (ARA*'s "update all
+  // priorities"). Positions stay right throughout: sift_down moves entries with place().
   template <class Rekey>
   void rebuild(Rekey&& rekey) {
     for (Entry& e : heap_) e.key = rekey(e.id);
     for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
-    for (std::size_t i = 0; i < heap_.size(); ++i) (*pos_)[heap_[i].id] = static_cast<std::int32_t>(i);
   }
 
   // Debug check of the heap property and the position index.
