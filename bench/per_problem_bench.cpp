@@ -12,6 +12,8 @@
 #include <numeric>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "problem_set.hpp"
 #include "urabench/planners/registry.hpp"
 #include "urabench/replanning/registry.hpp"
@@ -26,12 +28,13 @@ const bench::ProblemSet& whole_split() {
   return set;
 }
 
-void BM_PerProblem(benchmark::State& state, const char* planner_name) {
+void BM_PerProblem(benchmark::State& state, const char* planner_name, const char* overrides = "{}") {
   const bench::ProblemSet& set = whole_split();
   state.SetLabel(set.name);
   const bool replanner = !planners::is_static_planner(planner_name);
-  auto static_planner = replanner ? nullptr : planners::make_static_planner(planner_name);
-  auto dynamic_planner = replanner ? replanning::make_replanner(planner_name) : nullptr;
+  const auto params = nlohmann::json::parse(overrides);
+  auto static_planner = replanner ? nullptr : planners::make_static_planner(planner_name, params);
+  auto dynamic_planner = replanner ? replanning::make_replanner(planner_name, params) : nullptr;
   std::vector<double> fastest(set.problems.size(), std::numeric_limits<double>::infinity());
   for (auto _ : state) {
     for (std::size_t i = 0; i < set.problems.size(); ++i) {
@@ -57,11 +60,14 @@ void BM_PerProblem(benchmark::State& state, const char* planner_name) {
 }
 
 // Three passes over the split: enough for a stable per-problem minimum, short enough to run often.
-#define URABENCH_PER_PROBLEM(id, name) \
-  BENCHMARK_CAPTURE(BM_PerProblem, id, name)->Iterations(3)->Unit(benchmark::kMillisecond)
+#define URABENCH_PER_PROBLEM(id, ...) \
+  BENCHMARK_CAPTURE(BM_PerProblem, id, __VA_ARGS__)->Iterations(3)->Unit(benchmark::kMillisecond)
 URABENCH_PER_PROBLEM(astar, "astar");
 URABENCH_PER_PROBLEM(rrtstar, "rrtstar");
 URABENCH_PER_PROBLEM(urastar, "urastar");
+// The work the authors' Python URA* does: one pass (their eps never enters the priority and
+// their ARA* loop never runs a second pass, PAPER-FACTS.md section 5), i.e. eps = 1 throughout.
+URABENCH_PER_PROBLEM(urastar_single_pass, "urastar", R"({"epsilon0": 1.0})");
 URABENCH_PER_PROBLEM(dstarlite, "dstarlite");
 URABENCH_PER_PROBLEM(rrastar, "rrastar");
 URABENCH_PER_PROBLEM(urdstar, "urdstar");
