@@ -25,7 +25,6 @@
 // state never becomes overconsistent again within a search, so the rule changes nothing.
 #include <cstdint>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
