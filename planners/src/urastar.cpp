@@ -13,7 +13,7 @@
 namespace urabench::planners {
 namespace {
 
-using search::FKey;
+using search::OrderedFKey;
 
 // The URA* cost model and heuristic on one probability map.
 struct UraModel {
@@ -30,9 +30,9 @@ struct UraModel {
     const double dy = static_cast<int>(s / static_cast<std::uint32_t>(width)) - goal.y;
     return std::sqrt(dx * dx + dy * dy) - params.alpha * static_cast<double>(m[s]);
   }
-  FKey key(double g, std::uint32_t s, double eps) const {
+  OrderedFKey key(double g, std::uint32_t s, double eps) const {
     const double h = heuristic(s);
-    return {g + eps * h, static_cast<float>(h)};
+    return OrderedFKey::of(g + eps * h, static_cast<float>(h));
   }
 };
 
@@ -44,15 +44,15 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
   const double goal_h = model.heuristic(goal);
   const auto width = static_cast<std::uint32_t>(model.width);
   while (!open.empty()) {
-    const double goal_key = c.g_of(goal) + eps * goal_h;  // infinite until the goal is reached
-    if (!(open.top_key().f < goal_key)) break;
+    const double goal_key = ws.g_of(goal) + eps * goal_h;  // infinite until the goal is reached
+    if (!(open.top_key().f < search::ordered_bits(goal_key))) break;
     const std::uint32_t s = open.pop();
     ws.close(s);
     ++stats.expanded;
     const int sx = static_cast<int>(s % width), sy = static_cast<int>(s / width);
     const double gs = c.cell[s].g;
     const auto relax = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
-      c.touch(t);
+      ws.touch(t);
       const double gt = gs + model.cost(t, step.length);
       if (!(gt < c.cell[t].g)) return;
       c.cell[t].g = gt;
@@ -68,7 +68,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
 // Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.
 void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, const UraModel& model,
                        double eps) {
-  for (const std::uint32_t s : ws.incons) open.push_unordered(s, FKey{});  // the key is set by rebuild
+  for (const std::uint32_t s : ws.incons) open.push_unordered(s, OrderedFKey{});  // the key is set by rebuild
   const search::GridWorkspace& c = ws.cells;
   open.rebuild([&](std::uint32_t s) { return model.key(c.cell[s].g, s, eps); });
   ws.begin_pass();
@@ -79,7 +79,7 @@ void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, const 
 double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, std::uint32_t goal,
                        std::vector<Cell>& path) {
   path.clear();
-  if (!ws.cells.touched(goal) || !std::isfinite(ws.cells.cell[goal].g)) return std::numeric_limits<double>::infinity();
+  if (!ws.touched(goal) || !std::isfinite(ws.cells.cell[goal].g)) return std::numeric_limits<double>::infinity();
   path = search::trace_path(ws.cells, goal, model.width);
   double cost = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) {
@@ -159,7 +159,7 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   open_.bind(&ws_.cells.heap_pos);
   open_.clear();
   ws_.begin_pass();
-  ws_.cells.touch(start);
+  ws_.touch(start);
   ws_.cells.cell[start].g = 0.0;
   open_.push(start, model.key(0.0, start, schedule.front()));
 

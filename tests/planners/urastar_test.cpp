@@ -177,14 +177,14 @@ TEST(UraStar, BadInputIsAnError) {
   EXPECT_THROW(planner.plan({&m, {0, 0}, {5, 5}, 0}), core::InputError);
 }
 
-// Per cell: g (8 bytes), parent, heap position, touch stamp and pass mark (4 each); OPEN's entries
-// come on top but stay few next to the grid.
+// Per cell: g (8 bytes), parent, heap position and the stamp that also holds CLOSED / INCONS (4
+// each); OPEN's entries come on top but stay few next to the grid.
 TEST(UraStar, WorkspaceStaysWithin32BytesPerCell) {
   const Case c = random_case(77, 120, 100);
   UraStar planner("urastar", UraStarParams{});
   const PlanResult r = planner.plan({&c.map, c.start, c.goal, 0});
   ASSERT_TRUE(r.reached_goal);
-  EXPECT_GE(r.stats.workspace_bytes, 24u * c.map.size());
+  EXPECT_GE(r.stats.workspace_bytes, 20u * c.map.size());
   EXPECT_LE(r.stats.workspace_bytes, 32u * c.map.size());
 }
 

@@ -7,7 +7,7 @@
 
 namespace urabench::replanning {
 
-using planners::search::FKey;
+using planners::search::OrderedFKey;
 
 namespace {
 // The per-cell marks (one byte a cell, the core's CLOSED / INCONS marks on loan).
@@ -31,7 +31,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
     const double dx = static_cast<int>(i % static_cast<std::uint32_t>(w)) - target.x;
     const double dy = static_cast<int>(i / static_cast<std::uint32_t>(w)) - target.y;
     const double hv = std::sqrt(dx * dx + dy * dy) - params.alpha * belief.probability(i);
-    return FKey{g[i] + eps * hv, static_cast<float>(hv)};
+    return OrderedFKey::of(g[i] + eps * hv, static_cast<float>(hv));
   };
   const auto goal_i = static_cast<std::uint32_t>(goal.y * w + goal.x);
   const auto target_i = static_cast<std::uint32_t>(target.y * w + target.x);
@@ -68,7 +68,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
     for (std::uint8_t& m : mark) m &= static_cast<std::uint8_t>(~kClosedInPass);
     for (const std::uint32_t q : incons_) {
       mark[q] &= static_cast<std::uint8_t>(~kInIncons);
-      if (!open_.contains(q)) open_.push_unordered(q, FKey{});  // the key is set by rebuild
+      if (!open_.contains(q)) open_.push_unordered(q, OrderedFKey{});  // the key is set by rebuild
     }
     incons_.clear();
     open_.rebuild(priority);

@@ -1,12 +1,15 @@
 #pragma once
 // Per-cell state of an ARA* search (Likhachev, Gordon & Thrun 2003) reused across passes and
-// plans: the A* workspace (g, parent, heap position, touch stamp) plus one pass mark per cell that
-// encodes CLOSED and INCONS membership for the current pass, and the INCONS list itself.
-// A pass mark is compared against a counter that grows by 2 per pass, so "CLOSED = empty" between
-// passes is O(1): mark == closed_mark means CLOSED in this pass, closed_mark + 1 CLOSED and queued
-// in INCONS (an INCONS state is always CLOSED: it was improved after its expansion).
-// 24 bytes per cell in all.
-#include <algorithm>
+// plans: g, parent and heap position per cell (GridWorkspace's storage), and the INCONS list.
+// CLOSED and INCONS membership live in the cell's stamp, which is read with g anyway (a separate
+// pass-mark array cost one more cache line per neighbour, about 10 % of URA*'s time):
+//   stamp <  base               not touched by this search (g, parent and heap slot are stale)
+//   stamp == base .. closed_mark - 1   touched, not CLOSED in this pass
+//   stamp == closed_mark        CLOSED in this pass
+//   stamp == closed_mark + 1    CLOSED and queued in INCONS (improved after its expansion)
+// closed_mark grows by 2 per pass and base jumps past it per search, so emptying CLOSED and
+// starting a search are both O(1); the stamps are swept only when the 32-bit counter runs out.
+// 20 bytes per cell.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -15,41 +18,80 @@
 
 namespace urabench::planners::search {
 
-struct AraWorkspace {
-  GridWorkspace cells;
-  std::vector<std::uint32_t> pass_mark;
+class AraWorkspace {
+ public:
+  GridWorkspace cells;  // storage only: its own touch stamp scheme is replaced by the one above
   std::vector<std::uint32_t> incons;
-  std::uint32_t closed_mark = 0;  // even; marks older than it are stale
 
   // Makes room for n cells and starts a new search (OPEN is the caller's heap).
   void begin(std::size_t n) {
-    cells.begin(n);
-    if (pass_mark.size() != n) {
-      pass_mark.assign(n, 0);
-      closed_mark = 0;
+    if (cells.cell.size() != n) {
+      cells.cell.assign(n, SearchCell{0.0, kNoParent, 0});
+      cells.heap_pos.assign(n, kNotQueued);
+      closed_mark_ = 0;
     }
+    if (closed_mark_ >= kStampLimit) {
+      for (SearchCell& c : cells.cell) c.stamp = 0;
+      closed_mark_ = 0;
+    }
+    base_ = closed_mark_ + 2;  // every stamp of earlier searches is below it
+    closed_mark_ = base_;
     incons.clear();
   }
   // Empties CLOSED (and marks INCONS empty; the caller has drained the list into OPEN).
   void begin_pass() {
-    if (closed_mark >= std::numeric_limits<std::uint32_t>::max() - 3) {
-      std::fill(pass_mark.begin(), pass_mark.end(), 0);
-      closed_mark = 0;
-    }
-    closed_mark += 2;
+    if (closed_mark_ >= kStampLimit) renumber();
+    closed_mark_ += 2;
     incons.clear();
   }
-  bool closed(std::uint32_t i) const { return (pass_mark[i] & ~1u) == closed_mark; }
-  void close(std::uint32_t i) { pass_mark[i] = closed_mark; }
+
+  // Initialises cell i for this search if it has not been touched yet.
+  void touch(std::uint32_t i) {
+    SearchCell& c = cells.cell[i];
+    if (c.stamp < base_) {
+      c.stamp = base_;
+      c.g = std::numeric_limits<double>::infinity();
+      c.parent = kNoParent;
+      cells.heap_pos[i] = kNotQueued;
+    }
+  }
+  bool touched(std::uint32_t i) const { return cells.cell[i].stamp >= base_; }
+  double g_of(std::uint32_t i) const { return touched(i) ? cells.cell[i].g : std::numeric_limits<double>::infinity(); }
+
+  bool closed(std::uint32_t i) const { return (cells.cell[i].stamp & ~1u) == closed_mark_; }
+  void close(std::uint32_t i) { cells.cell[i].stamp = closed_mark_; }
   // Records a CLOSED state whose g improved; each state enters the list once per pass.
   void add_incons(std::uint32_t i) {
-    if (pass_mark[i] == closed_mark + 1) return;
-    pass_mark[i] = closed_mark + 1;
+    std::uint32_t& stamp = cells.cell[i].stamp;
+    if (stamp == closed_mark_ + 1) return;
+    stamp = closed_mark_ + 1;
     incons.push_back(i);
   }
-  std::size_t bytes() const {
-    return cells.bytes() + pass_mark.capacity() * sizeof(std::uint32_t) + incons.capacity() * sizeof(std::uint32_t);
+
+  std::size_t bytes() const { return cells.bytes() + incons.capacity() * sizeof(std::uint32_t); }
+
+  // For tests: moves the counter to `mark` (rounded down to even) as if that many passes had run,
+  // so that the sweeps at the end of the 32-bit range can be exercised.
+  void advance_stamps_for_testing(std::uint32_t mark) {
+    mark &= ~1u;
+    for (SearchCell& c : cells.cell) c.stamp = c.stamp >= base_ ? mark : 0;
+    base_ = mark;
+    closed_mark_ = mark;
   }
+  static constexpr std::uint32_t kStampLimit = std::numeric_limits<std::uint32_t>::max() - 9;  // even
+  static_assert(kStampLimit % 2 == 0);
+
+ private:
+  // Between passes with the counter exhausted: nothing is CLOSED, so every touched cell can take
+  // the lowest stamp and the counter start again.
+  void renumber() {
+    for (SearchCell& c : cells.cell) c.stamp = c.stamp >= base_ ? 2 : 0;
+    base_ = 2;
+    closed_mark_ = 2;
+  }
+
+  std::uint32_t base_ = 2;
+  std::uint32_t closed_mark_ = 0;  // even
 };
 
 }  // namespace urabench::planners::search

@@ -139,10 +139,19 @@ class IndexedHeap {
     while (true) {
       const std::size_t first = Arity * i + 1;
       if (first >= n) break;
-      // Smallest child, chosen without data-dependent branches (they mispredict half the time).
+      // Smallest child (the first of equal ones), chosen without data-dependent branches: they
+      // mispredict about half the time. Four children are compared as a tournament, two
+      // independent compares and a final one, rather than a chain of three.
       std::size_t child = first;
-      const std::size_t last = first + Arity < n ? first + Arity : n;
-      for (std::size_t c = first + 1; c < last; ++c) child = less_(heap_[c].key, heap_[child].key) ? c : child;
+      if (Arity == 4 && first + 4 <= n) {
+        const Entry* c = &heap_[first];
+        const std::size_t a = less_(c[1].key, c[0].key) ? 1 : 0;
+        const std::size_t b = less_(c[3].key, c[2].key) ? 3 : 2;
+        child = first + (less_(c[b].key, c[a].key) ? b : a);
+      } else {
+        const std::size_t last = first + Arity < n ? first + Arity : n;
+        for (std::size_t c = first + 1; c < last; ++c) child = less_(heap_[c].key, heap_[child].key) ? c : child;
+      }
       if (!less_(heap_[child].key, e.key)) break;
       place(i, heap_[child]);
       i = child;

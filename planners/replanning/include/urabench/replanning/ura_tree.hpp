@@ -16,6 +16,7 @@
 
 #include "urabench/planners/search/grid_workspace.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
+#include "urabench/planners/search/ordered_key.hpp"
 #include "urabench/replanning/belief.hpp"
 #include "urabench/replanning/dstar_lite_core.hpp"
 #include "urabench/replanning/edge_costs.hpp"
@@ -38,7 +39,7 @@ class UraTreeSearch {
 
  private:
   // 4-ary, as URA*'s OPEN (planners::UraStar::OpenList).
-  planners::search::IndexedHeap<planners::search::FKey, std::less<planners::search::FKey>, 4> open_;
+  planners::search::IndexedHeap<planners::search::OrderedFKey, std::less<planners::search::OrderedFKey>, 4> open_;
   std::vector<std::uint32_t> incons_;
 };
 
