@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <string_view>
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/neighbourhood.hpp"
@@ -21,6 +22,19 @@ struct UraModel {
   int width;
   core::Cell goal;
   UraStarParams params;
+  std::string_view planner;
+
+  // Every M(s) the search reads is checked once, when s is first touched: a full scan of the map
+  // up front cost about 0.3 ms a problem (BM_PerProblem/urastar, the map is read from memory),
+  // more than the search itself on the median MRD problem. Cells never touched cannot change
+  // the result.
+  void check(std::uint32_t s) const {
+    if (!(m[s] >= 0.0f && m[s] <= 1.0f)) [[unlikely]] fail_probability(s);  // also NaN
+  }
+  [[noreturn, gnu::cold]] void fail_probability(std::uint32_t s) const {
+    const auto w = static_cast<std::uint32_t>(width);
+    throw core::InputError(fmt::format("{}: M({}, {}) = {} is outside [0, 1]", planner, s % w, s / w, m[s]));
+  }
 
   double cost(std::uint32_t to, double step_length) const {
     return params.w_p * (1.0 - static_cast<double>(m[to])) + params.w_d * step_length;
@@ -52,7 +66,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
     const int sx = static_cast<int>(s % width), sy = static_cast<int>(s / width);
     const double gs = c.cell[s].g;
     const auto relax = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
-      ws.touch(t);
+      if (ws.touch(t)) [[unlikely]] model.check(t);
       const double gt = gs + model.cost(t, step.length);
       if (!(gt < c.cell[t].g)) return;
       c.cell[t].g = gt;
@@ -88,21 +102,6 @@ double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, st
     cost += model.cost(t, diagonal ? core::kSqrt2 : 1.0);
   }
   return cost;
-}
-
-void check_probabilities(const core::ProbabilityGrid& m, std::string_view planner) {
-  const float* v = m.data();
-  // One branch-free scan that GCC vectorises (an int accumulator; a bool one is not vectorised):
-  // 50 us instead of 280 us on 600^2 cells. The offending cell is looked for only on failure.
-  int invalid = 0;
-  for (std::size_t i = 0; i < m.size(); ++i) invalid |= static_cast<int>(!(v[i] >= 0.0f)) | static_cast<int>(!(v[i] <= 1.0f));
-  if (invalid == 0) return;
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    if (!(v[i] >= 0.0f && v[i] <= 1.0f)) {
-      const Cell c = m.cell(i);
-      throw core::InputError(fmt::format("{}: M({}, {}) = {} is outside [0, 1]", planner, c.x, c.y, v[i]));
-    }
-  }
 }
 
 }  // namespace
@@ -149,8 +148,7 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const core::ProbabilityGrid& m = *problem.probability;
-  check_probabilities(m, name_);
-  const UraModel model{m.data(), m.width(), problem.goal, params_};
+  const UraModel model{m.data(), m.width(), problem.goal, params_, name_};
   const auto start = static_cast<std::uint32_t>(m.index(problem.start));
   const auto goal = static_cast<std::uint32_t>(m.index(problem.goal));
   const std::vector<double> schedule = params_.epsilon_schedule();
@@ -159,6 +157,8 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   open_.bind(&ws_.cells.heap_pos);
   open_.clear();
   ws_.begin_pass();
+  model.check(start);  // the key reads M(start), the goal's key M(goal)
+  model.check(goal);
   ws_.touch(start);
   ws_.cells.cell[start].g = 0.0;
   open_.push(start, model.key(0.0, start, schedule.front()));

@@ -175,6 +175,15 @@ TEST(UraStar, BadInputIsAnError) {
   }
   m[{3, 4}] = std::nanf("");
   EXPECT_THROW(planner.plan({&m, {0, 0}, {5, 5}, 0}), core::InputError);
+  m[{3, 4}] = 0.5f;
+  // Probabilities are checked as the search reads them: the start's and the goal's (read by the
+  // keys even when the search never expands past them) and every other cell it touches.
+  for (const Cell bad : {Cell{0, 0}, Cell{5, 5}, Cell{1, 0}, Cell{2, 2}}) {
+    m[bad] = -0.25f;
+    EXPECT_THROW(planner.plan({&m, {0, 0}, {5, 5}, 0}), core::InputError) << bad.x << "," << bad.y;
+    m[bad] = 0.5f;
+  }
+  EXPECT_TRUE(planner.plan({&m, {0, 0}, {5, 5}, 0}).reached_goal);  // the failed plans left it usable
 }
 
 // Per cell: g (8 bytes), parent, heap position and the stamp that also holds CLOSED / INCONS (4

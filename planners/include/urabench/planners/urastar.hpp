@@ -47,7 +47,8 @@ class UraStar final : public StaticPlanner {
   UraStar(std::string name, UraStarParams params);
   std::string_view name() const override { return name_; }
   nlohmann::json parameters() const override { return params_.to_json(); }
-  // Throws core::InputError also when a probability lies outside [0, 1] (a negative step cost).
+  // Throws core::InputError also when a probability the search reads lies outside [0, 1] (a
+  // negative step cost); cells it never touches are not read and cannot change the result.
   PlanResult plan(const PlanningProblem& problem) override;
   const UraStarParams& params() const { return params_; }
 

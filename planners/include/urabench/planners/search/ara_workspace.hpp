@@ -45,15 +45,15 @@ class AraWorkspace {
     incons.clear();
   }
 
-  // Initialises cell i for this search if it has not been touched yet.
-  void touch(std::uint32_t i) {
+  // Initialises cell i for this search if it has not been touched yet; returns whether it had not.
+  bool touch(std::uint32_t i) {
     SearchCell& c = cells.cell[i];
-    if (c.stamp < base_) {
-      c.stamp = base_;
-      c.g = std::numeric_limits<double>::infinity();
-      c.parent = kNoParent;
-      cells.heap_pos[i] = kNotQueued;
-    }
+    if (c.stamp >= base_) return false;
+    c.stamp = base_;
+    c.g = std::numeric_limits<double>::infinity();
+    c.parent = kNoParent;
+    cells.heap_pos[i] = kNotQueued;
+    return true;
   }
   bool touched(std::uint32_t i) const { return cells.cell[i].stamp >= base_; }
   double g_of(std::uint32_t i) const { return touched(i) ? cells.cell[i].g : std::numeric_limits<double>::infinity(); }
