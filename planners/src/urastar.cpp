@@ -39,10 +39,19 @@ struct UraModel {
   double cost(std::uint32_t to, double step_length) const {
     return params.w_p * (1.0 - static_cast<double>(m[to])) + params.w_d * step_length;
   }
-  double heuristic(std::uint32_t s) const {
-    const double dx = static_cast<int>(s % static_cast<std::uint32_t>(width)) - goal.x;
-    const double dy = static_cast<int>(s / static_cast<std::uint32_t>(width)) - goal.y;
+  // h of cell s = (x, y); the search passes the coordinates it already has (a division by the
+  // width on every key sat in the chain to the heap push).
+  double heuristic(std::uint32_t s, int x, int y) const {
+    const double dx = x - goal.x, dy = y - goal.y;
     return std::sqrt(dx * dx + dy * dy) - params.alpha * static_cast<double>(m[s]);
+  }
+  double heuristic(std::uint32_t s) const {
+    const auto w = static_cast<std::uint32_t>(width);
+    return heuristic(s, static_cast<int>(s % w), static_cast<int>(s / w));
+  }
+  OrderedFKey key(double g, std::uint32_t s, int x, int y, double eps) const {
+    const double h = heuristic(s, x, y);
+    return OrderedFKey::of(g + eps * h, static_cast<float>(h));
   }
   OrderedFKey key(double g, std::uint32_t s, double eps) const {
     const double h = heuristic(s);
@@ -73,7 +82,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
       c.cell[t].parent = static_cast<std::int32_t>(s);
       ++stats.generated;
       if (ws.closed(t)) ws.add_incons(t);
-      else open.push_or_update(t, model.key(gt, t, eps));
+      else open.push_or_update(t, model.key(gt, t, sx + step.dx, sy + step.dy, eps));
     };
     core::for_each_neighbour_index(s, sx, sy, model.width, height, relax);
   }

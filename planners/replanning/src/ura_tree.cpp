@@ -27,11 +27,15 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
   std::uint64_t expanded = 0;
 
   double eps = std::max(1.0, params.epsilon0);
-  const auto priority = [&](std::uint32_t i) {
-    const double dx = static_cast<int>(i % static_cast<std::uint32_t>(w)) - target.x;
-    const double dy = static_cast<int>(i / static_cast<std::uint32_t>(w)) - target.y;
+  // The coordinates come from the caller where it has them (no division by the width).
+  const auto priority_at = [&](std::uint32_t i, int x, int y) {
+    const double dx = x - target.x, dy = y - target.y;
     const double hv = std::sqrt(dx * dx + dy * dy) - params.alpha * belief.probability(i);
     return OrderedFKey::of(g[i] + eps * hv, static_cast<float>(hv));
+  };
+  const auto priority = [&](std::uint32_t i) {
+    const auto uw = static_cast<std::uint32_t>(w);
+    return priority_at(i, static_cast<int>(i % uw), static_cast<int>(i / uw));
   };
   const auto goal_i = static_cast<std::uint32_t>(goal.y * w + goal.x);
   const auto target_i = static_cast<std::uint32_t>(target.y * w + target.x);
@@ -53,7 +57,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
         if (!(gq < g[q])) return;
         g[q] = gq;
         if (!(mark[q] & kClosedInPass)) {
-          open_.push_or_update(q, priority(q));
+          open_.push_or_update(q, priority_at(q, sx + step.dx, sy + step.dy));
         } else if (!(mark[q] & kInIncons)) {
           mark[q] |= kInIncons;
           incons_.push_back(q);
