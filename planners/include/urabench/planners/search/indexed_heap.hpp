@@ -74,10 +74,19 @@ class IndexedHeap {
     (*pos_)[id] = kNotQueued;
     const Entry last = heap_.back();
     heap_.pop_back();
-    if (!heap_.empty()) {
-      heap_.front() = last;
-      sift_down(0);
+    if (heap_.empty()) return id;
+    // Bottom-up (Wegener 1993): the hole at the root follows the smaller children to a leaf, and
+    // the last entry, which mostly belongs near the leaves, is sifted up from there. This skips
+    // the compare with it on every level and its exit branch, which mispredicts.
+    std::size_t i = 0;
+    const std::size_t n = heap_.size();
+    for (std::size_t first = 1; first < n; first = Arity * i + 1) {
+      const std::size_t child = min_child(first, n);
+      place(i, heap_[child]);
+      i = child;
     }
+    heap_[i] = last;
+    sift_up(i);
     return id;
   }
 
@@ -133,25 +142,28 @@ class IndexedHeap {
     }
     place(i, e);
   }
+  // The smallest of the children first, first + 1, ... (the first of equal ones), chosen without
+  // data-dependent branches: they mispredict about half the time. Four children are compared as
+  // a tournament, two independent compares and a final one, rather than a chain of three.
+  std::size_t min_child(std::size_t first, std::size_t n) const {
+    if (Arity == 4 && first + 4 <= n) {
+      const Entry* c = &heap_[first];
+      const std::size_t a = less_(c[1].key, c[0].key) ? 1 : 0;
+      const std::size_t b = less_(c[3].key, c[2].key) ? 3 : 2;
+      return first + (less_(c[b].key, c[a].key) ? b : a);
+    }
+    std::size_t child = first;
+    const std::size_t last = first + Arity < n ? first + Arity : n;
+    for (std::size_t c = first + 1; c < last; ++c) child = less_(heap_[c].key, heap_[child].key) ? c : child;
+    return child;
+  }
   void sift_down(std::size_t i) {
     const Entry e = heap_[i];
     const std::size_t n = heap_.size();
     while (true) {
       const std::size_t first = Arity * i + 1;
       if (first >= n) break;
-      // Smallest child (the first of equal ones), chosen without data-dependent branches: they
-      // mispredict about half the time. Four children are compared as a tournament, two
-      // independent compares and a final one, rather than a chain of three.
-      std::size_t child = first;
-      if (Arity == 4 && first + 4 <= n) {
-        const Entry* c = &heap_[first];
-        const std::size_t a = less_(c[1].key, c[0].key) ? 1 : 0;
-        const std::size_t b = less_(c[3].key, c[2].key) ? 3 : 2;
-        child = first + (less_(c[b].key, c[a].key) ? b : a);
-      } else {
-        const std::size_t last = first + Arity < n ? first + Arity : n;
-        for (std::size_t c = first + 1; c < last; ++c) child = less_(heap_[c].key, heap_[child].key) ? c : child;
-      }
+      const std::size_t child = min_child(first, n);
       if (!less_(heap_[child].key, e.key)) break;
       place(i, heap_[child]);
       i = child;
