@@ -162,9 +162,9 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   const auto goal = static_cast<std::uint32_t>(m.index(problem.goal));
   const std::vector<double> schedule = params_.epsilon_schedule();
 
+  open_.clear();  // before begin(): the queue's ids index the previous search's grid
   ws_.begin(m.size());
   open_.bind(&ws_.cells.heap_pos);
-  open_.clear();
   ws_.begin_pass();
   model.check(start);  // the key reads M(start), the goal's key M(goal)
   model.check(goal);
