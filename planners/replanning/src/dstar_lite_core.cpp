@@ -26,11 +26,11 @@ void DStarLiteCore::initialise(int width, int height, Cell start, Cell goal, con
   start_goal_distance_ = h_.goal_distance(start);
   km_ = 0.0;
   const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  open_.clear();  // before the resize: the queue's ids index the previous grid
   g_.assign(n, kInfinity);
   rhs_.assign(n, kInfinity);
   heap_pos_.assign(n, planners::search::kNotQueued);
   open_.bind(&heap_pos_);
-  open_.clear();
   marks_.assign(n, 0);
   search_ = 1;
   incons_.clear();

@@ -40,11 +40,11 @@ void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
   h_ = ReplanHeuristic{.kind = params_.heuristic, .goal = goal};
   expanded_ = 0;
   costs_.build(belief, model_);
+  open_.clear();  // before the resize: the queue's ids index the previous grid
   g_.assign(belief.size(), kInfinity);
   heap_pos_.assign(belief.size(), kNotQueued);
   tree_.reset(width_, height_);
   open_.bind(&heap_pos_);
-  open_.clear();
   const std::uint32_t goal_i = index(goal);
   g_[goal_i] = 0.0;
   open_.push(goal_i, key(goal_i));
