@@ -14,7 +14,7 @@
 namespace urabench::planners {
 namespace {
 
-using search::OrderedFKey;
+using search::TotalFKey;
 
 // The URA* cost model and heuristic on one probability map.
 struct UraModel {
@@ -49,13 +49,13 @@ struct UraModel {
     const auto w = static_cast<std::uint32_t>(width);
     return heuristic(s, static_cast<int>(s % w), static_cast<int>(s / w));
   }
-  OrderedFKey key(double g, std::uint32_t s, int x, int y, double eps) const {
+  TotalFKey key(double g, std::uint32_t s, int x, int y, double eps) const {
     const double h = heuristic(s, x, y);
-    return OrderedFKey::of(g + eps * h, static_cast<float>(h));
+    return TotalFKey::of(g + eps * h, static_cast<float>(h), s);
   }
-  OrderedFKey key(double g, std::uint32_t s, double eps) const {
+  TotalFKey key(double g, std::uint32_t s, double eps) const {
     const double h = heuristic(s);
-    return OrderedFKey::of(g + eps * h, static_cast<float>(h));
+    return TotalFKey::of(g + eps * h, static_cast<float>(h), s);
   }
 };
 
@@ -68,7 +68,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
   const auto width = static_cast<std::uint32_t>(model.width);
   while (!open.empty()) {
     const double goal_key = ws.g_of(goal) + eps * goal_h;  // infinite until the goal is reached
-    if (!(open.top_key().f < search::ordered_bits(goal_key))) break;
+    if (!(open.top_key().f_bits() < search::ordered_bits(goal_key))) break;
     const std::uint32_t s = open.pop();
     ws.close(s);
     ++stats.expanded;
@@ -91,7 +91,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
 // Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.
 void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, const UraModel& model,
                        double eps) {
-  for (const std::uint32_t s : ws.incons) open.push_unordered(s, OrderedFKey{});  // the key is set by rebuild
+  for (const std::uint32_t s : ws.incons) open.push_unordered(s, TotalFKey::of(0.0, 0.0f, s));  // rebuild sets the key
   const search::GridWorkspace& c = ws.cells;
   open.rebuild([&](std::uint32_t s) { return model.key(c.cell[s].g, s, eps); });
   ws.begin_pass();

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
+#include <tuple>
 #include <vector>
 
 #include "urabench/planners/search/grid_workspace.hpp"
@@ -64,40 +67,81 @@ TEST(OrderedBits, RoundTripsEveryDoubleButNegativeZero) {
   }
 }
 
-// The heap key compares as FKey does, ties in f (broken by h) and full ties included.
-TEST(OrderedFKey, ComparesAsFKey) {
-  std::mt19937 rng(7);
+// TotalFKey orders as (f, h, id) lexicographically: FKey's order, then the id.
+TEST(TotalFKey, ComparesAsFThenHThenId) {
+  std::mt19937 rng(13);
   std::uniform_int_distribution<int> small(-20, 20);  // few distinct values: many ties
   for (int i = 0; i < 200000; ++i) {
     const double fa = small(rng) * 0.25, fb = small(rng) * 0.25;
     const float ha = static_cast<float>(small(rng)), hb = static_cast<float>(small(rng));
-    const FKey a{fa, ha}, b{fb, hb};
-    ASSERT_EQ(a < b, OrderedFKey::of(fa, ha) < OrderedFKey::of(fb, hb)) << fa << " " << ha << " " << fb << " " << hb;
-    ASSERT_EQ(OrderedFKey::of(fa, ha).f_value(), fa);
+    const std::uint32_t ia = rng() % 4, ib = i % 7 == 0 ? 0xffffffffu : rng() % 4;
+    const auto a = TotalFKey::of(fa, ha, ia), b = TotalFKey::of(fb, hb, ib);
+    const FKey fka{fa, ha}, fkb{fb, hb};
+    const bool expected = fka < fkb || (!(fkb < fka) && ia < ib);
+    ASSERT_EQ(a < b, expected) << fa << " " << ha << " " << ia << " / " << fb << " " << hb << " " << ib;
+    ASSERT_EQ(a.id(), ia);
+    ASSERT_EQ(a.f_value(), fa);
+    ASSERT_EQ(a.f_bits(), ordered_bits(fa));
+  }
+  // Every sign of f and h and the extreme ids.
+  for (const double f : special_values<double>()) {
+    for (const float h : special_values<float>()) {
+      const auto lo = TotalFKey::of(f, h, 0), hi = TotalFKey::of(f, h, 0xffffffffu);
+      ASSERT_TRUE(lo < hi);
+      ASSERT_FALSE(hi < lo);
+      ASSERT_EQ(lo < TotalFKey::of(f, h, 0), false);
+    }
   }
 }
 
-// Swapping FKey for OrderedFKey in a 4-ary heap must not change which id pops when, ties included:
-// URA*'s expansion counts rely on it. Both heaps see the same random operations.
-TEST(OrderedFKey, HeapPopsTheSameIdsAsAnFKeyHeap) {
+// A heap of keys that carry their id stores no id beside them, and pops exactly in (f, h, id)
+// order under random pushes, updates either way, removals and pops (a std::set as the oracle).
+TEST(TotalFKey, HeapPopsInTotalOrder) {
   constexpr std::uint32_t kIds = 400;
-  std::vector<std::int32_t> pos_a(kIds, kNotQueued), pos_b(kIds, kNotQueued);
-  IndexedHeap<FKey, std::less<FKey>, 4> a(&pos_a);
-  IndexedHeap<OrderedFKey, std::less<OrderedFKey>, 4> b(&pos_b);
-  std::mt19937 rng(9);
-  for (int op = 0; op < 50000; ++op) {
+  using Heap = IndexedHeap<TotalFKey, std::less<TotalFKey>, 4>;
+  static_assert(sizeof(Heap::Entry) == 16);
+  std::vector<std::int32_t> pos(kIds, kNotQueued);
+  Heap heap(&pos);
+  std::set<std::tuple<double, float, std::uint32_t>> reference;
+  std::vector<std::tuple<double, float, std::uint32_t>> current(kIds);
+  std::mt19937 rng(17);
+  for (int op = 0; op < 60000; ++op) {
     const std::uint32_t id = rng() % kIds;
-    if (rng() % 3 != 0) {
-      const double f = static_cast<int>(rng() % 64) - 32.0;
-      const float h = static_cast<float>(rng() % 4);
-      a.push_or_update(id, {f, h});
-      b.push_or_update(id, OrderedFKey::of(f, h));
-    } else if (!a.empty()) {
-      ASSERT_EQ(a.pop(), b.pop()) << "operation " << op;
+    const int kind = static_cast<int>(rng() % 6);
+    if (kind <= 2) {
+      const double f = static_cast<int>(rng() % 32) - 16.0;
+      const float h = static_cast<float>(rng() % 3);
+      if (heap.contains(id)) reference.erase(current[id]);
+      current[id] = {f, h, id};
+      reference.insert(current[id]);
+      heap.push_or_update(id, TotalFKey::of(f, h, id));
+    } else if (kind == 3) {
+      if (heap.contains(id)) reference.erase(current[id]);
+      heap.remove(id);
+    } else if (!reference.empty()) {
+      ASSERT_EQ(heap.top_id(), std::get<2>(*reference.begin()));
+      ASSERT_EQ(heap.pop(), std::get<2>(*reference.begin())) << "operation " << op;
+      reference.erase(reference.begin());
     }
-    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(heap.size(), reference.size());
   }
-  ASSERT_TRUE(b.valid());
+  ASSERT_TRUE(heap.valid());
+}
+
+// Rebuilding with new keys (ARA*'s re-key between passes) keeps the carried ids right.
+TEST(TotalFKey, RebuildRekeysByTheCarriedId) {
+  std::vector<std::int32_t> pos(64, kNotQueued);
+  IndexedHeap<TotalFKey, std::less<TotalFKey>, 4> heap(&pos);
+  for (std::uint32_t i = 0; i < 40; ++i) heap.push(i, TotalFKey::of(static_cast<double>(i), 0.0f, i));
+  for (std::uint32_t i = 40; i < 64; ++i) heap.push_unordered(i, TotalFKey::of(0.0, 0.0f, i));
+  heap.rebuild([](std::uint32_t id) { return TotalFKey::of(id % 8, 0.0f, id); });  // many f ties
+  ASSERT_TRUE(heap.valid());
+  std::vector<std::uint32_t> popped;
+  while (!heap.empty()) popped.push_back(heap.pop());
+  std::vector<std::uint32_t> expected(64);
+  for (std::uint32_t i = 0; i < 64; ++i) expected[i] = i;
+  std::sort(expected.begin(), expected.end(), [](std::uint32_t a, std::uint32_t b) { return std::pair(a % 8, a) < std::pair(b % 8, b); });
+  EXPECT_EQ(popped, expected);
 }
 
 }  // namespace

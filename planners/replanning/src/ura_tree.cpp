@@ -7,7 +7,7 @@
 
 namespace urabench::replanning {
 
-using planners::search::OrderedFKey;
+using planners::search::TotalFKey;
 
 namespace {
 // The per-cell marks (one byte a cell, the core's CLOSED / INCONS marks on loan).
@@ -31,7 +31,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
   const auto priority_at = [&](std::uint32_t i, int x, int y) {
     const double dx = x - target.x, dy = y - target.y;
     const double hv = std::sqrt(dx * dx + dy * dy) - params.alpha * belief.probability(i);
-    return OrderedFKey::of(g[i] + eps * hv, static_cast<float>(hv));
+    return TotalFKey::of(g[i] + eps * hv, static_cast<float>(hv), i);
   };
   const auto priority = [&](std::uint32_t i) {
     const auto uw = static_cast<std::uint32_t>(w);
@@ -44,7 +44,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
 
   while (true) {
     // ImprovePath (ARA*): expand until the target has the smallest priority.
-    while (!open_.empty() && priority(target_i).f > open_.top_key().f) {
+    while (!open_.empty() && priority(target_i).f_bits() > open_.top_key().f_bits()) {
       const std::uint32_t s = open_.pop();
       mark[s] |= kClosedInPass | kExpanded;
       ++expanded;
@@ -72,7 +72,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
     for (std::uint8_t& m : mark) m &= static_cast<std::uint8_t>(~kClosedInPass);
     for (const std::uint32_t q : incons_) {
       mark[q] &= static_cast<std::uint8_t>(~kInIncons);
-      if (!open_.contains(q)) open_.push_unordered(q, OrderedFKey{});  // the key is set by rebuild
+      if (!open_.contains(q)) open_.push_unordered(q, TotalFKey::of(0.0, 0.0f, q));  // rebuild sets the key
     }
     incons_.clear();
     open_.rebuild(priority);

@@ -41,8 +41,8 @@ class UraStar final : public StaticPlanner {
  public:
   // OPEN: a 4-ary heap of 16-byte entries (four children share a cache line; measured 7 % faster
   // than a binary heap on the MRD problems, bench BM_ProblemSet/mrd_urastar) on integer-mapped
-  // keys (ordered_key.hpp: another 5 %).
-  using OpenList = search::IndexedHeap<search::OrderedFKey, std::less<search::OrderedFKey>, 4>;
+  // keys that carry the state's id (ordered_key.hpp: a total order, compared as one 128-bit integer).
+  using OpenList = search::IndexedHeap<search::TotalFKey, std::less<search::TotalFKey>, 4>;
 
   UraStar(std::string name, UraStarParams params);
   std::string_view name() const override { return name_; }

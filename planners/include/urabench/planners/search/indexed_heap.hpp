@@ -4,8 +4,10 @@
 // workspace, sized to the grid, and needs no clearing between searches: an id's slot is written
 // on push and read only while the id is queued.
 #include <cassert>
+#include <concepts>
 #include <cstdint>
 #include <functional>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -13,15 +15,24 @@ namespace urabench::planners::search {
 
 inline constexpr std::int32_t kNotQueued = -1;
 
+// A key that names its id (TotalFKey) is stored as the heap entry itself, with no id beside it.
+template <class Key>
+concept KeyCarriesId = requires(const Key& k) {
+  { k.id() } -> std::same_as<std::uint32_t>;
+};
+
+template <class Key>
+struct KeyIdEntry {
+  Key key;
+  std::uint32_t id;
+};
+
 template <class Key, class Less = std::less<Key>, unsigned Arity = 2>
 class IndexedHeap {
   static_assert(Arity >= 2);
 
  public:
-  struct Entry {
-    Key key;
-    std::uint32_t id;
-  };
+  using Entry = std::conditional_t<KeyCarriesId<Key>, Key, KeyIdEntry<Key>>;
 
   // positions: one slot per id, shared with the caller; kNotQueued means "not in this heap".
   explicit IndexedHeap(std::vector<std::int32_t>* positions = nullptr) : pos_(positions) {}
@@ -33,16 +44,17 @@ class IndexedHeap {
     assert(!heap_.empty());
     return heap_.front();
   }
-  const Key& top_key() const noexcept { return top().key; }
+  const Key& top_key() const noexcept { return key_in(top()); }
+  std::uint32_t top_id() const noexcept { return id_in(top()); }
   bool contains(std::uint32_t id) const noexcept { return (*pos_)[id] >= 0; }
-  const Key& key_of(std::uint32_t id) const noexcept { return heap_[static_cast<std::size_t>((*pos_)[id])].key; }
+  const Key& key_of(std::uint32_t id) const noexcept { return key_in(heap_[static_cast<std::size_t>((*pos_)[id])]); }
   std::size_t capacity_bytes() const noexcept { return heap_.capacity() * sizeof(Entry); }
   void reserve(std::size_t n) { heap_.reserve(n); }
   const std::vector<Entry>& entries() const noexcept { return heap_; }
 
   void push(std::uint32_t id, const Key& key) {
     assert((*pos_)[id] < 0);
-    heap_.push_back({key, id});
+    heap_.push_back(make_entry(id, key));
     sift_up(heap_.size() - 1);
   }
 
@@ -51,7 +63,7 @@ class IndexedHeap {
   void push_unordered(std::uint32_t id, const Key& key) {
     assert((*pos_)[id] < 0);
     (*pos_)[id] = static_cast<std::int32_t>(heap_.size());
-    heap_.push_back({key, id});
+    heap_.push_back(make_entry(id, key));
   }
 
   // Inserts id, or moves it to `key` when it is already queued.
@@ -62,15 +74,15 @@ class IndexedHeap {
       return;
     }
     const auto i = static_cast<std::size_t>(p);
-    const bool up = less_(key, heap_[i].key);
-    heap_[i].key = key;
+    const bool up = less_(key, key_in(heap_[i]));
+    heap_[i] = make_entry(id, key);
     if (up) sift_up(i);
     else sift_down(i);
   }
 
   std::uint32_t pop() {
     assert(!heap_.empty());
-    const std::uint32_t id = heap_.front().id;
+    const std::uint32_t id = id_in(heap_.front());
     (*pos_)[id] = kNotQueued;
     const Entry last = heap_.back();
     heap_.pop_back();
@@ -98,7 +110,7 @@ class IndexedHeap {
     const Entry last = heap_.back();
     heap_.pop_back();
     if (i == heap_.size()) return;
-    const bool up = less_(last.key, heap_[i].key);
+    const bool up = less_(key_in(last), key_in(heap_[i]));
     heap_[i] = last;
     if (up) sift_up(i);
     else sift_down(i);
@@ -106,7 +118,7 @@ class IndexedHeap {
 
   // Empties the heap, marking every queued id as not queued.
   void clear() noexcept {
-    for (const Entry& e : heap_) (*pos_)[e.id] = kNotQueued;
+    for (const Entry& e : heap_) (*pos_)[id_in(e)] = kNotQueued;
     heap_.clear();
   }
 
@@ -114,29 +126,47 @@ class IndexedHeap {
   // priorities"). Positions stay right throughout: sift_down moves entries with place().
   template <class Rekey>
   void rebuild(Rekey&& rekey) {
-    for (Entry& e : heap_) e.key = rekey(e.id);
+    for (Entry& e : heap_) e = make_entry(id_in(e), rekey(id_in(e)));
     for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
   }
 
   // Debug check of the heap property and the position index.
   bool valid() const {
     for (std::size_t i = 0; i < heap_.size(); ++i) {
-      if ((*pos_)[heap_[i].id] != static_cast<std::int32_t>(i)) return false;
-      if (i > 0 && less_(heap_[i].key, heap_[(i - 1) / Arity].key)) return false;
+      if ((*pos_)[id_in(heap_[i])] != static_cast<std::int32_t>(i)) return false;
+      if (i > 0 && less_(key_in(heap_[i]), key_in(heap_[(i - 1) / Arity]))) return false;
     }
     return true;
   }
 
  private:
+  static std::uint32_t id_in(const Entry& e) noexcept {
+    if constexpr (KeyCarriesId<Key>) return e.id();
+    else return e.id;
+  }
+  static const Key& key_in(const Entry& e) noexcept {
+    if constexpr (KeyCarriesId<Key>) return e;
+    else return e.key;
+  }
+  static Entry make_entry(std::uint32_t id, const Key& key) noexcept {
+    if constexpr (KeyCarriesId<Key>) {
+      assert(key.id() == id);
+      return key;
+    } else {
+      return {key, id};
+    }
+  }
+  bool less(const Entry& a, const Entry& b) const noexcept { return less_(key_in(a), key_in(b)); }
+
   void place(std::size_t i, const Entry& e) {
     heap_[i] = e;
-    (*pos_)[e.id] = static_cast<std::int32_t>(i);
+    (*pos_)[id_in(e)] = static_cast<std::int32_t>(i);
   }
   void sift_up(std::size_t i) {
     const Entry e = heap_[i];
     while (i > 0) {
       const std::size_t parent = (i - 1) / Arity;
-      if (!less_(e.key, heap_[parent].key)) break;
+      if (!less(e, heap_[parent])) break;
       place(i, heap_[parent]);
       i = parent;
     }
@@ -144,17 +174,20 @@ class IndexedHeap {
   }
   // The smallest of the children first, first + 1, ... (the first of equal ones), chosen without
   // data-dependent branches: they mispredict about half the time. Four children are compared as
-  // a tournament, two independent compares and a final one, rather than a chain of three.
+  // a tournament, two independent compares and a final one, rather than a chain of three; each
+  // choice is a mask, since GCC turns `less ? b : a` on 128-bit keys into a branch.
   std::size_t min_child(std::size_t first, std::size_t n) const {
     if (Arity == 4 && first + 4 <= n) {
       const Entry* c = &heap_[first];
-      const std::size_t a = less_(c[1].key, c[0].key) ? 1 : 0;
-      const std::size_t b = less_(c[3].key, c[2].key) ? 3 : 2;
-      return first + (less_(c[b].key, c[a].key) ? b : a);
+      const auto pick = [&](std::size_t a, std::size_t b) {
+        const std::size_t take_b = -static_cast<std::size_t>(less(c[b], c[a]));
+        return a ^ ((a ^ b) & take_b);
+      };
+      return first + pick(pick(0, 1), pick(2, 3));
     }
     std::size_t child = first;
     const std::size_t last = first + Arity < n ? first + Arity : n;
-    for (std::size_t c = first + 1; c < last; ++c) child = less_(heap_[c].key, heap_[child].key) ? c : child;
+    for (std::size_t c = first + 1; c < last; ++c) child = less(heap_[c], heap_[child]) ? c : child;
     return child;
   }
   void sift_down(std::size_t i) {
@@ -164,7 +197,7 @@ class IndexedHeap {
       const std::size_t first = Arity * i + 1;
       if (first >= n) break;
       const std::size_t child = min_child(first, n);
-      if (!less_(heap_[child].key, e.key)) break;
+      if (!less(heap_[child], e)) break;
       place(i, heap_[child]);
       i = child;
     }

@@ -1,11 +1,8 @@
 #pragma once
-// FKey's order (f, then h) on integers: each value is mapped to unsigned bits that compare as the
-// value does, so that the comparison is two integer compares the compiler turns into flag
-// arithmetic, and a 4-ary heap picks its smallest child with conditional moves instead of
-// branches that mispredict about half the time. The order is exactly FKey's (the mapping is
-// strictly monotone and -0 is folded into +0), so a search pops the same states in the same
-// order. With FKey's double compares the same heap measured no faster (BM_PerProblem/urastar:
-// integer keys 5 % faster; IndexedHeap's 4-ary tournament needs both).
+// Heap keys on integers: each double or float is mapped to unsigned bits that compare as the value
+// does (strictly monotone, -0 folded into +0), so that comparing keys is integer arithmetic without
+// branches, and a 4-ary heap picks its smallest child with masks instead of branches that
+// mispredict about half the time. The order is exactly FKey's, then the state's id.
 #include <bit>
 #include <cstdint>
 
@@ -25,18 +22,30 @@ constexpr double from_ordered_bits(std::uint64_t o) noexcept {
   return std::bit_cast<double>((o >> 63) != 0 ? o & ~(std::uint64_t{1} << 63) : ~o);
 }
 
-// 12 bytes packed, so a heap entry (key + 32-bit id) stays 16 bytes, as with FKey.
-struct [[gnu::packed]] OrderedFKey {
-  std::uint64_t f;
-  std::uint32_t h;
+// FKey's order (f, then h) with the remaining ties broken by the state's id: a total order, held
+// in one 128-bit integer compared with one subtraction (cmp + sbb), which is also the whole
+// 16-byte heap entry (IndexedHeap stores a key that carries its id as the entry itself).
+// Against the 12-byte (f, h) key with the id beside it (three integer compares), URA*'s OPEN pops
+// 13 % faster (BM_PerProblem/urastar mean 5.44 -> 4.75 ms), and the pop order no longer depends
+// on the heap's layout: any correct priority queue pops the same sequence. Full (f, h) ties at
+// the top of URA*'s OPEN are rare on the MRD problems (63 in 1.85 M pops); no counter changed.
+struct TotalFKey {
+  std::uint64_t low;   // ordered_bits(h) << 32 | id
+  std::uint64_t high;  // ordered_bits(f)
 
-  static constexpr OrderedFKey of(double f, float h) noexcept { return {ordered_bits(f), ordered_bits(h)}; }
-  constexpr double f_value() const noexcept { return from_ordered_bits(f); }
-  // Non-short-circuit on purpose: no branch.
-  friend constexpr bool operator<(const OrderedFKey& a, const OrderedFKey& b) noexcept {
-    return (a.f < b.f) | ((a.f == b.f) & (a.h < b.h));
+  static constexpr TotalFKey of(double f, float h, std::uint32_t id) noexcept {
+    return {(std::uint64_t{ordered_bits(h)} << 32) | id, ordered_bits(f)};
   }
+  constexpr std::uint32_t id() const noexcept { return static_cast<std::uint32_t>(low); }
+  constexpr std::uint64_t f_bits() const noexcept { return high; }  // ordered_bits(f)
+  constexpr double f_value() const noexcept { return from_ordered_bits(high); }
+  friend constexpr bool operator<(const TotalFKey& a, const TotalFKey& b) noexcept { return a.bits() < b.bits(); }
+  friend constexpr bool operator==(const TotalFKey&, const TotalFKey&) noexcept = default;
+
+ private:
+  __extension__ typedef unsigned __int128 Bits;  // a GCC/Clang extension on 64-bit targets
+  constexpr Bits bits() const noexcept { return (static_cast<Bits>(high) << 64) | low; }
 };
-static_assert(sizeof(OrderedFKey) == 12);
+static_assert(sizeof(TotalFKey) == 16);
 
 }  // namespace urabench::planners::search

@@ -38,8 +38,8 @@ class UraTreeSearch {
   std::size_t bytes() const noexcept { return open_.capacity_bytes() + incons_.capacity() * sizeof(std::uint32_t); }
 
  private:
-  // 4-ary, as URA*'s OPEN (planners::UraStar::OpenList).
-  planners::search::IndexedHeap<planners::search::OrderedFKey, std::less<planners::search::OrderedFKey>, 4> open_;
+  // The same queue as URA*'s OPEN (planners::UraStar::OpenList).
+  planners::search::IndexedHeap<planners::search::TotalFKey, std::less<planners::search::TotalFKey>, 4> open_;
   std::vector<std::uint32_t> incons_;
 };
 
