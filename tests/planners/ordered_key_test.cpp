@@ -60,6 +60,19 @@ TEST(OrderedBits, FloatOrderIsTheValuesOrder) {
   }
 }
 
+TEST(OrderedBits, RoundTripsEveryFloatButNegativeZero) {
+  std::vector<float> v = special_values<float>();
+  std::mt19937 rng(6);
+  while (v.size() < 2000) {
+    const float x = std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
+    if (!std::isnan(x)) v.push_back(x);
+  }
+  for (const float x : v) {
+    const float back = from_ordered_bits(ordered_bits(x));
+    ASSERT_EQ(std::bit_cast<std::uint32_t>(back), std::bit_cast<std::uint32_t>(x == 0.0f ? 0.0f : x)) << x;
+  }
+}
+
 TEST(OrderedBits, RoundTripsEveryDoubleButNegativeZero) {
   for (const double x : sample_doubles()) {
     const double back = from_ordered_bits(ordered_bits(x));
@@ -81,6 +94,7 @@ TEST(TotalFKey, ComparesAsFThenHThenId) {
     ASSERT_EQ(a < b, expected) << fa << " " << ha << " " << ia << " / " << fb << " " << hb << " " << ib;
     ASSERT_EQ(a.id(), ia);
     ASSERT_EQ(a.f_value(), fa);
+    ASSERT_EQ(a.h_value(), ha);
     ASSERT_EQ(a.f_bits(), ordered_bits(fa));
   }
   // Every sign of f and h and the extreme ids.

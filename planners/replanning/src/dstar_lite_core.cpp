@@ -72,16 +72,16 @@ void DStarLiteCore::for_each_neighbour(std::uint32_t s, F&& f) const {
 
 DStarKey DStarLiteCore::key(std::uint32_t s) const {
   const double m = std::min(g_[s], rhs_[s]);
-  if (m == kInfinity) return {kInfinity, std::numeric_limits<float>::infinity()};
+  if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), s);
   const Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
-  return {m + h_.evaluate(start_, c, start_goal_distance_) + km_, static_cast<float>(m)};
+  return DStarKey::of(m + h_.evaluate(start_, c, start_goal_distance_) + km_, static_cast<float>(m), s);
 }
 
 DStarKey DStarLiteCore::start_key() const {
   const std::uint32_t s = index(start_);
   const double m = std::min(g_[s], rhs_[s]);
-  if (m == kInfinity) return {kInfinity, std::numeric_limits<float>::infinity()};
-  return {m + 0.0 + km_, static_cast<float>(m)};  // the same sum as key(s) with h = 0
+  if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), s);
+  return DStarKey::of(m + 0.0 + km_, static_cast<float>(m), s);  // the same sum as key(s) with h = 0
 }
 
 double DStarLiteCore::best_successor(std::uint32_t s) const {
@@ -127,7 +127,8 @@ namespace {
 // (h >= 0), so this expands nothing the exact test would not; expanding more is always safe.
 bool before_start(const DStarKey& top, const DStarKey& start) {
   if (top < start) return true;
-  return std::isfinite(start.k1) && top.k1 <= start.k1 + 1e-9 * (1.0 + std::abs(start.k1));
+  const double top_k1 = top.f_value(), start_k1 = start.f_value();
+  return std::isfinite(start_k1) && top_k1 <= start_k1 + 1e-9 * (1.0 + std::abs(start_k1));
 }
 
 }  // namespace
@@ -290,9 +291,9 @@ std::string DStarLiteCore::check_invariants(bool check_keys) const {
     const auto below = [](double now, double stored) { return now < stored - 1e-9 * (1.0 + std::abs(stored)); };
     const auto close = [&](double now, double stored) { return !below(now, stored) && !below(stored, now); };
     if (queued && check_keys &&
-        (below(key(i).k1, open_.key_of(i).k1) || (close(key(i).k1, open_.key_of(i).k1) && below(key(i).k2, open_.key_of(i).k2)))) {
+        (below(key(i).f_value(), open_.key_of(i).f_value()) || (close(key(i).f_value(), open_.key_of(i).f_value()) && below(key(i).h_value(), open_.key_of(i).h_value())))) {
       const DStarKey k = open_.key_of(i), now = key(i);
-      return fmt::format("cell {}: queued key ({}, {}) above its current key ({}, {})", i, double{k.k1}, double{k.k2}, double{now.k1}, double{now.k2});
+      return fmt::format("cell {}: queued key ({}, {}) above its current key ({}, {})", i, k.f_value(), k.h_value(), now.f_value(), now.h_value());
     }
   }
   return {};

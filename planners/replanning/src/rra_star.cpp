@@ -25,10 +25,10 @@ RraStarParams RraStarParams::with(const nlohmann::json& overrides, const std::st
 
 RraStar::RraStar(RraStarParams params, std::string name) : name_(std::move(name)), params_(params) {}
 
-planners::search::FKey RraStar::key(std::uint32_t s) const {
+planners::search::TotalFKey RraStar::key(std::uint32_t s) const {
   const core::Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
   const double h = h_(robot_, c);
-  return {g_[s] + h, static_cast<float>(h)};
+  return planners::search::TotalFKey::of(g_[s] + h, static_cast<float>(h), s);
 }
 
 void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell goal) {
@@ -53,7 +53,7 @@ void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
 
 void RraStar::search() {
   const std::uint32_t r = index(robot_);
-  while (!open_.empty() && open_.top_key().f < g_[r]) {
+  while (!open_.empty() && open_.top_key().f_value() < g_[r]) {
     const std::uint32_t p = open_.pop();
     heap_pos_[p] = kClosed;
     ++expanded_;

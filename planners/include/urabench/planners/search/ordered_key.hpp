@@ -17,9 +17,12 @@ constexpr std::uint32_t ordered_bits(float x) noexcept {
   const auto u = std::bit_cast<std::uint32_t>(x + 0.0f);
   return (u >> 31) != 0 ? ~u : u | (std::uint32_t{1} << 31);
 }
-// The inverse of ordered_bits(double).
+// The inverses of ordered_bits.
 constexpr double from_ordered_bits(std::uint64_t o) noexcept {
   return std::bit_cast<double>((o >> 63) != 0 ? o & ~(std::uint64_t{1} << 63) : ~o);
+}
+constexpr float from_ordered_bits(std::uint32_t o) noexcept {
+  return std::bit_cast<float>((o >> 31) != 0 ? o & ~(std::uint32_t{1} << 31) : ~o);
 }
 
 // FKey's order (f, then h) with the remaining ties broken by the state's id: a total order, held
@@ -39,6 +42,7 @@ struct TotalFKey {
   constexpr std::uint32_t id() const noexcept { return static_cast<std::uint32_t>(low); }
   constexpr std::uint64_t f_bits() const noexcept { return high; }  // ordered_bits(f)
   constexpr double f_value() const noexcept { return from_ordered_bits(high); }
+  constexpr float h_value() const noexcept { return from_ordered_bits(static_cast<std::uint32_t>(low >> 32)); }
   friend constexpr bool operator<(const TotalFKey& a, const TotalFKey& b) noexcept { return a.bits() < b.bits(); }
   friend constexpr bool operator==(const TotalFKey&, const TotalFKey&) noexcept = default;
 

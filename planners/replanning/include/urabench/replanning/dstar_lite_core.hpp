@@ -30,6 +30,7 @@
 
 #include "urabench/core/cell.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
+#include "urabench/planners/search/ordered_key.hpp"
 #include "urabench/replanning/edge_costs.hpp"
 #include "urabench/replanning/replan_heuristic.hpp"
 
@@ -40,14 +41,11 @@ namespace urabench::replanning {
 // so the order of two keys is kept or becomes a tie, and only for k2 within float precision of
 // each other, never for a cell and its successor (they differ by a move's cost). On the 147 MRD
 // traverses of D* Lite and URD* every expansion count is the same as with a double k2.
-struct [[gnu::packed]] DStarKey {
-  double k1;
-  float k2;
-  friend bool operator<(const DStarKey& a, const DStarKey& b) {
-    return a.k1 < b.k1 || (a.k1 == b.k1 && a.k2 < b.k2);
-  }
-};
-static_assert(sizeof(DStarKey) == 12);
+// The key is URA*'s (ordered_key.hpp): (k1, k2, cell id) in one 128-bit integer, a total order,
+// in a 4-ary heap. Against the (k1, k2) double/float pair in a binary heap, D* Lite ran about 11 %
+// faster (perf gate, synthetic_dstarlite) and URD* about 10 %; on the 147 MRD traverses of D* Lite,
+// URD* and RRA* every counter stayed the same.
+using DStarKey = planners::search::TotalFKey;  // f_value() is k1, h_value() is k2
 
 class DStarLiteCore {
  public:
@@ -136,7 +134,7 @@ class DStarLiteCore {
   double start_goal_distance_ = 0.0;  // h_.goal_distance(start_), kept with start_ and h_
   std::vector<double> g_, rhs_;
   std::vector<std::int32_t> heap_pos_;
-  planners::search::IndexedHeap<DStarKey> open_;
+  planners::search::IndexedHeap<DStarKey, std::less<DStarKey>, 4> open_;
   bool bounded_ = false;
   bool merge_pending_ = false;  // INCONS joins OPEN at the next search
   // One byte a cell: CLOSED of the current search as a 7-bit stamp (no clearing between searches,
