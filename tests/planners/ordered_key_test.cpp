@@ -35,6 +35,17 @@ std::vector<double> sample_doubles() {
   return v;
 }
 
+// The same for floats.
+std::vector<float> sample_floats() {
+  std::vector<float> v = special_values<float>();
+  std::mt19937 rng(5);
+  while (v.size() < 2000) {
+    const float x = std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
+    if (!std::isnan(x)) v.push_back(x);
+  }
+  return v;
+}
+
 TEST(OrderedBits, DoubleOrderIsTheValuesOrder) {
   const std::vector<double> v = sample_doubles();
   for (const double a : v) {
@@ -46,12 +57,7 @@ TEST(OrderedBits, DoubleOrderIsTheValuesOrder) {
 }
 
 TEST(OrderedBits, FloatOrderIsTheValuesOrder) {
-  std::vector<float> v = special_values<float>();
-  std::mt19937 rng(5);
-  while (v.size() < 2000) {
-    const float x = std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
-    if (!std::isnan(x)) v.push_back(x);
-  }
+  const std::vector<float> v = sample_floats();
   for (const float a : v) {
     for (const float b : v) {
       ASSERT_EQ(a < b, ordered_bits(a) < ordered_bits(b)) << a << " " << b;
@@ -61,13 +67,7 @@ TEST(OrderedBits, FloatOrderIsTheValuesOrder) {
 }
 
 TEST(OrderedBits, RoundTripsEveryFloatButNegativeZero) {
-  std::vector<float> v = special_values<float>();
-  std::mt19937 rng(6);
-  while (v.size() < 2000) {
-    const float x = std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
-    if (!std::isnan(x)) v.push_back(x);
-  }
-  for (const float x : v) {
+  for (const float x : sample_floats()) {
     const float back = from_ordered_bits(ordered_bits(x));
     ASSERT_EQ(std::bit_cast<std::uint32_t>(back), std::bit_cast<std::uint32_t>(x == 0.0f ? 0.0f : x)) << x;
   }
