@@ -89,11 +89,23 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
 }
 
 // Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.
-void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, const UraModel& model,
-                       double eps) {
-  for (const std::uint32_t s : ws.incons) open.push_unordered(s, TotalFKey::of(0.0, 0.0f, s));  // rebuild sets the key
+// OPEN is the heap plus `cold`: the states whose key was at or above the goal's when the pass
+// began. The goal's key only falls during a pass, so those cannot be expanded in it (the heap
+// pops in the same order with or without them), and only the rest is heap-ordered: 3-4 % of
+// URA*'s time (BM_PerProblem/urastar). A cold state improved during the pass is pushed again;
+// its cold copy is then dropped here, as is that of a state expanded meanwhile.
+void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, std::vector<std::uint32_t>& cold,
+                       const UraModel& model, std::uint32_t goal, double eps) {
+  const auto queue_for_rebuild = [&](std::uint32_t s) { open.push_unordered(s, TotalFKey::of(0.0, 0.0f, s)); };
+  for (const std::uint32_t s : ws.incons) queue_for_rebuild(s);
+  for (const std::uint32_t s : cold) {
+    if (!ws.closed(s) && !open.contains(s)) queue_for_rebuild(s);
+  }
+  cold.clear();
   const search::GridWorkspace& c = ws.cells;
-  open.rebuild([&](std::uint32_t s) { return model.key(c.cell[s].g, s, eps); });
+  const std::uint64_t goal_bits = search::ordered_bits(ws.g_of(goal) + eps * model.heuristic(goal));
+  open.rebuild_without([&](std::uint32_t s) { return model.key(c.cell[s].g, s, eps); },
+                       [&](const TotalFKey& k) { return k.f_bits() >= goal_bits; }, cold);
   ws.begin_pass();
 }
 
@@ -163,6 +175,7 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   const std::vector<double> schedule = params_.epsilon_schedule();
 
   open_.clear();  // before begin(): the queue's ids index the previous search's grid
+  cold_.clear();
   ws_.begin(m.size());
   open_.bind(&ws_.cells.heap_pos);
   ws_.begin_pass();
@@ -175,7 +188,7 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   PlanResult result;
   result.stats.generated = 1;
   for (std::size_t k = 0; k < schedule.size(); ++k) {
-    if (k > 0) prepare_next_pass(ws_, open_, model, schedule[k]);
+    if (k > 0) prepare_next_pass(ws_, open_, cold_, model, goal, schedule[k]);
     improve_path(ws_, open_, model, m.height(), goal, schedule[k], result.stats);
     // Publish the better of this pass's path and the best so far, so passes' costs never rise.
     const double cost = trace_with_cost(ws_, model, goal, pass_path_);
@@ -190,7 +203,7 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   result.reached_goal = !result.path.empty();
   if (!result.reached_goal) result.failure = "goal not reached (empty grid?)";
   result.stats.seconds = elapsed();
-  result.stats.workspace_bytes = ws_.bytes() + open_.capacity_bytes();
+  result.stats.workspace_bytes = ws_.bytes() + open_.capacity_bytes() + cold_.capacity() * sizeof(std::uint32_t);
   return result;
 }
 

@@ -89,6 +89,41 @@ TEST(IndexedHeap, PushUnorderedThenRebuildPopsInKeyOrder) {
   }
 }
 
+// rebuild_without: the entries whose new key is cold leave the heap (listed in `out`, no longer
+// queued) and the rest pops in the new key order.
+TEST(IndexedHeap, RebuildWithoutTakesOutTheColdEntries) {
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    std::vector<std::int32_t> pos(400, kNotQueued);
+    IndexedHeap<double, std::less<double>, 4> heap(&pos);
+    std::mt19937 rng(seed);
+    std::vector<double> key(400);
+    for (std::uint32_t id = 0; id < 400; id += 1 + rng() % 2) heap.push(id, static_cast<double>(rng() % 1000));
+    for (double& k : key) k = static_cast<double>(rng() % 100);
+    std::vector<std::uint32_t> queued, expected_cold;
+    for (const auto& e : heap.entries()) {
+      queued.push_back(e.id);
+      if (key[e.id] >= 60.0) expected_cold.push_back(e.id);
+    }
+    std::vector<std::uint32_t> out{7777};  // appended to, not replaced
+    heap.rebuild_without([&](std::uint32_t id) { return key[id]; }, [](double k) { return k >= 60.0; }, out);
+    ASSERT_TRUE(heap.valid()) << "seed " << seed;
+    ASSERT_EQ(out.front(), 7777u);
+    std::vector<std::uint32_t> cold(out.begin() + 1, out.end());
+    std::sort(cold.begin(), cold.end());
+    std::sort(expected_cold.begin(), expected_cold.end());
+    EXPECT_EQ(cold, expected_cold) << "seed " << seed;
+    for (const std::uint32_t id : cold) EXPECT_FALSE(heap.contains(id));
+    ASSERT_EQ(heap.size() + cold.size(), queued.size());
+    double last = -1.0;
+    while (!heap.empty()) {
+      const std::uint32_t id = heap.pop();
+      ASSERT_LT(key[id], 60.0);
+      ASSERT_GE(key[id], last);
+      last = key[id];
+    }
+  }
+}
+
 TEST(IndexedHeap, ClearResetsPositions) {
   std::vector<std::int32_t> pos(10, kNotQueued);
   IndexedHeap<double> heap(&pos);

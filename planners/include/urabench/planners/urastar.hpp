@@ -57,6 +57,7 @@ class UraStar final : public StaticPlanner {
   UraStarParams params_;
   search::AraWorkspace ws_;
   OpenList open_;
+  std::vector<std::uint32_t> cold_;  // the rest of OPEN: states that cannot be expanded in this pass
   std::vector<Cell> pass_path_;  // the path traced after a pass, reused
 };
 

@@ -130,6 +130,26 @@ class IndexedHeap {
     for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
   }
 
+  // rebuild() that also takes out every entry whose new key satisfies cold(key): those ids are
+  // appended to `out` and are no longer queued; only the rest is heap-ordered.
+  template <class Rekey, class Cold>
+  void rebuild_without(Rekey&& rekey, Cold&& cold, std::vector<std::uint32_t>& out) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < heap_.size(); ++i) {
+      const std::uint32_t id = id_in(heap_[i]);
+      const Key key = rekey(id);
+      if (cold(key)) {
+        (*pos_)[id] = kNotQueued;
+        out.push_back(id);
+      } else {
+        (*pos_)[id] = static_cast<std::int32_t>(kept);
+        heap_[kept++] = make_entry(id, key);
+      }
+    }
+    heap_.resize(kept);
+    for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
+  }
+
   // Debug check of the heap property and the position index.
   bool valid() const {
     for (std::size_t i = 0; i < heap_.size(); ++i) {
