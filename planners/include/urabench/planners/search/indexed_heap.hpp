@@ -127,7 +127,7 @@ class IndexedHeap {
   template <class Rekey>
   void rebuild(Rekey&& rekey) {
     for (Entry& e : heap_) e = make_entry(id_in(e), rekey(id_in(e)));
-    for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
+    heapify();
   }
 
   // rebuild() that also takes out every entry whose new key satisfies cold(key): those ids are
@@ -147,7 +147,7 @@ class IndexedHeap {
       }
     }
     heap_.resize(kept);
-    for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
+    heapify();
   }
 
   // Debug check of the heap property and the position index.
@@ -178,6 +178,10 @@ class IndexedHeap {
   }
   bool less(const Entry& a, const Entry& b) const noexcept { return less_(key_in(a), key_in(b)); }
 
+  // Floyd's O(n) construction over entries whose positions are already right.
+  void heapify() {
+    for (std::size_t i = heap_.size() / 2; i-- > 0;) sift_down(i);
+  }
   void place(std::size_t i, const Entry& e) {
     heap_[i] = e;
     (*pos_)[id_in(e)] = static_cast<std::int32_t>(i);
