@@ -19,8 +19,11 @@ for exe in "$bench" "$cli"; do
 done
 out=$(mktemp --suffix=.json)
 trap 'rm -f "$out"' EXIT
-"$bench" --benchmark_filter="$filter" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-  --benchmark_min_time=0.2 --benchmark_format=json >"$out"
+measure() {
+  "$bench" --benchmark_filter="$filter" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+    --benchmark_min_time=0.2 --benchmark_format=json >"$out"
+}
+measure
 if [[ ${1:-} == --update ]]; then
   reason=${2:?usage: scripts/perf-gate.sh --update "why the counters or times changed"}
   cat "$out" >"$baseline"  # not cp: keep the committed file mode, not mktemp's 0600
@@ -28,4 +31,15 @@ if [[ ${1:-} == --update ]]; then
   echo "perf-gate: baseline updated; commit $baseline and results/baselines/CHANGES.md together"
   exit 0
 fi
-"$cli" compare "$baseline" "$out" --tolerance "${URABENCH_PERF_TOLERANCE:-0.25}"
+# A regression must show in URABENCH_PERF_ATTEMPTS (default 2) measurements in a row: a real
+# slowdown repeats, a burst from another tenant of a shared machine does not (one CI run failed
+# A* by +55 % that two reruns of the same build measured at +3 % and -3 %). Counters are
+# deterministic, so a counter change fails every attempt.
+attempts=${URABENCH_PERF_ATTEMPTS:-2}
+for ((attempt = 1; ; ++attempt)); do
+  status=0
+  "$cli" compare "$baseline" "$out" --tolerance "${URABENCH_PERF_TOLERANCE:-0.25}" || status=$?
+  if ((status != 1 || attempt >= attempts)); then exit "$status"; fi
+  echo "perf-gate: attempt $attempt of $attempts failed; measuring again"
+  measure
+done
