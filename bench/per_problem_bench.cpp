@@ -2,7 +2,9 @@
 // the synthetic test set without ../shared), for comparing with the authors' Python, which is timed
 // one problem at a time (docs/benchmarks.md has the table). Each problem's time is its fastest of
 // the benchmark's iterations (noise on a shared machine only ever adds time); the counters are the
-// median, mean and maximum of those per-problem times, in milliseconds. Replanners: a full
+// median, 90th percentile (nearest rank), mean and maximum of those per-problem times, in
+// milliseconds: the mean of a planner whose work varies 100x between problems is set by its few
+// heaviest ones, and p90 shows how many those are. Replanners: a full
 // traverse (initial plan, every sensing step and repair).
 #include <benchmark/benchmark.h>
 
@@ -55,6 +57,7 @@ void BM_PerProblem(benchmark::State& state, const char* planner_name, const char
   state.counters["problems"] = static_cast<double>(n);
   if (n == 0) return;
   state.counters["median_ms"] = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  state.counters["p90_ms"] = sorted[(9 * n + 9) / 10 - 1];  // the ceil(0.9 n)-th smallest
   state.counters["mean_ms"] = std::accumulate(sorted.begin(), sorted.end(), 0.0) / static_cast<double>(n);
   state.counters["max_ms"] = sorted.back();
 }
