@@ -124,14 +124,122 @@ TEST(IndexedHeap, RebuildWithoutTakesOutTheColdEntries) {
   }
 }
 
+// pop_leaving_hole(): the root stays empty until the next push fills it (or any other change, or
+// fill_hole(), fills it as pop() would). Random sequences of every operation, on a binary and a
+// 4-ary heap, against a std::set of (key, id): sizes, membership and the pop order must match,
+// and the heap must be valid whenever the hole is filled.
+template <unsigned Arity>
+void check_hole_against_ordered_set(std::uint32_t seed) {
+  constexpr std::uint32_t kIds = 300;
+  std::vector<std::int32_t> pos(kIds, kNotQueued);
+  IndexedHeap<double, std::less<double>, Arity> heap(&pos);
+  std::set<std::pair<double, std::uint32_t>> reference;
+  std::map<std::uint32_t, double> key;
+  std::mt19937 rng(seed);
+  const auto pop_min = [&](std::uint32_t popped) {
+    ASSERT_FALSE(reference.empty());
+    ASSERT_EQ(key.at(popped), reference.begin()->first);  // ties may pop in either order
+    reference.erase({key[popped], popped});
+    key.erase(popped);
+    ASSERT_FALSE(heap.contains(popped));
+  };
+  bool hole = false;  // the test's own account of when a hole is pending
+  int pushes_into_a_hole = 0;
+  for (int op = 0; op < 20000; ++op) {
+    bool left_hole = false;
+    const std::uint32_t id = static_cast<std::uint32_t>(rng() % kIds);
+    const double k = static_cast<double>(rng() % 200);  // many ties
+    switch (rng() % 8) {
+      case 0:
+      case 1:  // the search's pattern: pop, then insert successors
+        if (!reference.empty()) {
+          ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop_leaving_hole()));
+          left_hole = true;
+        }
+        break;
+      case 2:
+      case 3:  // insert a new id, or update a queued one either way
+        if (key.count(id)) reference.erase({key[id], id});
+        pushes_into_a_hole += hole && !key.count(id);
+        if (!key.count(id) && rng() % 2 == 0) heap.push(id, k);
+        else heap.push_or_update(id, k);
+        key[id] = k;
+        reference.insert({k, id});
+        break;
+      case 4:
+        heap.remove(id);
+        if (key.count(id)) {
+          reference.erase({key[id], id});
+          key.erase(id);
+        }
+        break;
+      case 5:
+        if (!reference.empty()) {
+          ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop()));
+        }
+        break;
+      case 6:
+        heap.fill_hole();
+        ASSERT_TRUE(heap.valid());
+        if (!reference.empty()) {
+          ASSERT_EQ(heap.top_key(), reference.begin()->first);
+        }
+        break;
+      default:  // a re-key of everything, as between ARA* passes
+        if (op % 50 == 0) {
+          heap.rebuild([&](std::uint32_t i) { return key.at(i); });
+          ASSERT_TRUE(heap.valid());
+        }
+    }
+    ASSERT_EQ(heap.size(), reference.size()) << "op " << op;
+    ASSERT_EQ(heap.empty(), reference.empty());
+    for (std::uint32_t i = id; i < id + 3 && i < kIds; ++i) ASSERT_EQ(heap.contains(i), key.count(i) == 1);
+    hole = left_hole;
+  }
+  EXPECT_GT(pushes_into_a_hole, 500);
+  heap.fill_hole();
+  ASSERT_TRUE(heap.valid());
+  while (!reference.empty()) ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop()));
+  EXPECT_TRUE(heap.empty());
+}
+
+TEST(IndexedHeap, PopLeavingHoleMatchesOrderedSet) {
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE(seed);
+    check_hole_against_ordered_set<2>(seed);
+    check_hole_against_ordered_set<4>(seed);
+  }
+}
+
+// A push into the hole takes the root's place: nothing else moves below a key that belongs there.
+TEST(IndexedHeap, PushIntoTheHoleBecomesTheTopWhenSmallest) {
+  std::vector<std::int32_t> pos(10, kNotQueued);
+  IndexedHeap<double, std::less<double>, 4> heap(&pos);
+  for (std::uint32_t i = 1; i < 9; ++i) heap.push(i, 10.0 * i);
+  EXPECT_EQ(heap.pop_leaving_hole(), 1u);
+  EXPECT_EQ(heap.size(), 7u);
+  EXPECT_EQ(pos[1], kNotQueued);
+  heap.push(9, 5.0);
+  EXPECT_TRUE(heap.valid());
+  EXPECT_EQ(heap.top_id(), 9u);
+  EXPECT_EQ(heap.size(), 8u);
+  EXPECT_EQ(heap.pop_leaving_hole(), 9u);
+  EXPECT_EQ(heap.pop(), 2u);  // fills the hole first
+  EXPECT_TRUE(heap.valid());
+  EXPECT_EQ(heap.size(), 6u);
+}
+
 TEST(IndexedHeap, ClearResetsPositions) {
   std::vector<std::int32_t> pos(10, kNotQueued);
   IndexedHeap<double> heap(&pos);
   heap.push(3, 1.0);
   heap.push(7, 2.0);
+  heap.push(5, 0.5);
+  EXPECT_EQ(heap.pop_leaving_hole(), 5u);  // a pending hole is cleared too
   heap.clear();
   EXPECT_TRUE(heap.empty());
   EXPECT_EQ(pos[3], kNotQueued);
+  EXPECT_EQ(pos[5], kNotQueued);
   EXPECT_EQ(pos[7], kNotQueued);
 }
 

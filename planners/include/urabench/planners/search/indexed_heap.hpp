@@ -38,10 +38,11 @@ class IndexedHeap {
   explicit IndexedHeap(std::vector<std::int32_t>* positions = nullptr) : pos_(positions) {}
   void bind(std::vector<std::int32_t>* positions) { pos_ = positions; }
 
-  bool empty() const noexcept { return heap_.empty(); }
-  std::size_t size() const noexcept { return heap_.size(); }
+  bool empty() const noexcept { return heap_.size() == hole_; }
+  std::size_t size() const noexcept { return heap_.size() - hole_; }
+  // top(), top_key(), top_id(), entries() and valid() need the hole filled (fill_hole()).
   const Entry& top() const noexcept {
-    assert(!heap_.empty());
+    assert(!empty() && !hole_);
     return heap_.front();
   }
   const Key& top_key() const noexcept { return key_in(top()); }
@@ -50,10 +51,19 @@ class IndexedHeap {
   const Key& key_of(std::uint32_t id) const noexcept { return key_in(heap_[static_cast<std::size_t>((*pos_)[id])]); }
   std::size_t capacity_bytes() const noexcept { return heap_.capacity() * sizeof(Entry); }
   void reserve(std::size_t n) { heap_.reserve(n); }
-  const std::vector<Entry>& entries() const noexcept { return heap_; }
+  const std::vector<Entry>& entries() const noexcept {
+    assert(!hole_);
+    return heap_;
+  }
 
   void push(std::uint32_t id, const Key& key) {
     assert((*pos_)[id] < 0);
+    if (hole_) {  // one sift-down from the root instead of a leaf-to-root fill plus a sift-up
+      hole_ = false;
+      heap_.front() = make_entry(id, key);
+      sift_down(0);
+      return;
+    }
     heap_.push_back(make_entry(id, key));
     sift_up(heap_.size() - 1);
   }
@@ -62,6 +72,7 @@ class IndexedHeap {
   // (ARA*'s OPEN u INCONS): O(1) instead of a sift-up each; pop() and top() are wrong until then.
   void push_unordered(std::uint32_t id, const Key& key) {
     assert((*pos_)[id] < 0);
+    fill_hole();
     (*pos_)[id] = static_cast<std::int32_t>(heap_.size());
     heap_.push_back(make_entry(id, key));
   }
@@ -73,7 +84,8 @@ class IndexedHeap {
       push(id, key);
       return;
     }
-    const auto i = static_cast<std::size_t>(p);
+    fill_hole();  // it may move the entry
+    const auto i = static_cast<std::size_t>((*pos_)[id]);
     const bool up = less_(key, key_in(heap_[i]));
     heap_[i] = make_entry(id, key);
     if (up) sift_up(i);
@@ -81,31 +93,37 @@ class IndexedHeap {
   }
 
   std::uint32_t pop() {
+    fill_hole();
     assert(!heap_.empty());
     const std::uint32_t id = id_in(heap_.front());
     (*pos_)[id] = kNotQueued;
-    const Entry last = heap_.back();
-    heap_.pop_back();
-    if (heap_.empty()) return id;
-    // Bottom-up (Wegener 1993): the hole at the root follows the smaller children to a leaf, and
-    // the last entry, which mostly belongs near the leaves, is sifted up from there. This skips
-    // the compare with it on every level and its exit branch, which mispredicts.
-    std::size_t i = 0;
-    const std::size_t n = heap_.size();
-    for (std::size_t first = 1; first < n; first = Arity * i + 1) {
-      const std::size_t child = min_child(first, n);
-      place(i, heap_[child]);
-      i = child;
-    }
-    heap_[i] = last;
-    sift_up(i);
+    remove_root();
     return id;
+  }
+
+  // pop() that leaves the root empty for the next push(), which then fills it with one sift-down
+  // from the root: a best-first search pops a state and then inserts its successors, and this
+  // saves the pop's descent to a leaf and the insert's sift-up. Every other change, and
+  // fill_hole(), first fills the root as pop() would; the pop order is the same either way.
+  std::uint32_t pop_leaving_hole() {
+    fill_hole();
+    assert(!heap_.empty());
+    const std::uint32_t id = id_in(heap_.front());
+    (*pos_)[id] = kNotQueued;
+    hole_ = true;
+    return id;
+  }
+  void fill_hole() {
+    if (!hole_) return;
+    hole_ = false;
+    remove_root();
   }
 
   void remove(std::uint32_t id) {
     const std::int32_t p = (*pos_)[id];
     if (p < 0) return;
-    const auto i = static_cast<std::size_t>(p);
+    fill_hole();
+    const auto i = static_cast<std::size_t>((*pos_)[id]);
     (*pos_)[id] = kNotQueued;
     const Entry last = heap_.back();
     heap_.pop_back();
@@ -118,6 +136,7 @@ class IndexedHeap {
 
   // Empties the heap, marking every queued id as not queued.
   void clear() noexcept {
+    fill_hole();
     for (const Entry& e : heap_) (*pos_)[id_in(e)] = kNotQueued;
     heap_.clear();
   }
@@ -126,6 +145,7 @@ class IndexedHeap {
   // priorities"). Positions stay right throughout: sift_down moves entries with place().
   template <class Rekey>
   void rebuild(Rekey&& rekey) {
+    fill_hole();
     for (Entry& e : heap_) e = make_entry(id_in(e), rekey(id_in(e)));
     heapify();
   }
@@ -134,6 +154,7 @@ class IndexedHeap {
   // appended to `out` and are no longer queued; only the rest is heap-ordered.
   template <class Rekey, class Cold>
   void rebuild_without(Rekey&& rekey, Cold&& cold, std::vector<std::uint32_t>& out) {
+    fill_hole();
     std::size_t kept = 0;
     for (std::size_t i = 0; i < heap_.size(); ++i) {
       const std::uint32_t id = id_in(heap_[i]);
@@ -152,6 +173,7 @@ class IndexedHeap {
 
   // Debug check of the heap property and the position index.
   bool valid() const {
+    if (hole_) return false;
     for (std::size_t i = 0; i < heap_.size(); ++i) {
       if ((*pos_)[id_in(heap_[i])] != static_cast<std::int32_t>(i)) return false;
       if (i > 0 && less_(key_in(heap_[i]), key_in(heap_[(i - 1) / Arity]))) return false;
@@ -160,6 +182,24 @@ class IndexedHeap {
   }
 
  private:
+  // Takes the root's entry out (its position already cleared) and restores the heap.
+  void remove_root() {
+    const Entry last = heap_.back();
+    heap_.pop_back();
+    if (heap_.empty()) return;
+    // Bottom-up (Wegener 1993): the hole at the root follows the smaller children to a leaf, and
+    // the last entry, which mostly belongs near the leaves, is sifted up from there. This skips
+    // the compare with it on every level and its exit branch, which mispredicts.
+    std::size_t i = 0;
+    const std::size_t n = heap_.size();
+    for (std::size_t first = 1; first < n; first = Arity * i + 1) {
+      const std::size_t child = min_child(first, n);
+      place(i, heap_[child]);
+      i = child;
+    }
+    heap_[i] = last;
+    sift_up(i);
+  }
   static std::uint32_t id_in(const Entry& e) noexcept {
     if constexpr (KeyCarriesId<Key>) return e.id();
     else return e.id;
@@ -229,7 +269,8 @@ class IndexedHeap {
   }
 
   std::vector<std::int32_t>* pos_;
-  std::vector<Entry> heap_;
+  std::vector<Entry> heap_;  // with a hole, heap_[0] is the popped entry's stale copy
+  bool hole_ = false;
   [[no_unique_address]] Less less_{};
 };
 
