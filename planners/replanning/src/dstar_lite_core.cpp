@@ -156,7 +156,9 @@ void DStarLiteCore::next_closed() {
 
 void DStarLiteCore::expand_until_start_consistent() {
   const std::uint32_t start_i = index(start_);
-  while (!open_.empty() && (before_start(open_.top_key(), start_key()) || rhs_[start_i] > g_[start_i])) {
+  while (true) {
+    open_.fill_hole();  // left by the last expansion if no neighbour was inserted
+    if (open_.empty() || !(before_start(open_.top_key(), start_key()) || rhs_[start_i] > g_[start_i])) break;
     const std::uint32_t u = open_.top_id();
     const DStarKey k_old = open_.top_key();
     const DStarKey k_new = key(u);
@@ -169,7 +171,7 @@ void DStarLiteCore::expand_until_start_consistent() {
     const bool enterable = !costs_->blocked(u);
     if (g_[u] > rhs_[u]) {
       g_[u] = rhs_[u];
-      open_.remove(u);
+      open_.pop_leaving_hole();  // u is the top; the first neighbour inserted fills its place
       marks_[u] = static_cast<std::uint8_t>((marks_[u] & kInIncons) | search_);
       if (!enterable) continue;
       // c(s, u) + g(u) for a straight and a diagonal move into u, the same sums as enter() + g.
