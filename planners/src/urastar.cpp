@@ -67,7 +67,6 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
   const double goal_h = model.heuristic(goal);
   const auto width = static_cast<std::uint32_t>(model.width);
   while (!open.empty()) {
-    open.fill_hole();  // left by the last pop if no successor was inserted
     const double goal_key = ws.g_of(goal) + eps * goal_h;  // infinite until the goal is reached
     if (!(open.top_key().f_bits() < search::ordered_bits(goal_key))) break;
     const std::uint32_t s = open.pop_leaving_hole();  // the first successor inserted fills it
@@ -87,7 +86,6 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
     };
     core::for_each_neighbour_index(s, sx, sy, model.width, height, relax);
   }
-  open.fill_hole();
 }
 
 // Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.

@@ -124,10 +124,10 @@ TEST(IndexedHeap, RebuildWithoutTakesOutTheColdEntries) {
   }
 }
 
-// pop_leaving_hole(): the root stays empty until the next push fills it (or any other change, or
-// fill_hole(), fills it as pop() would). Random sequences of every operation, on a binary and a
-// 4-ary heap, against a std::set of (key, id): sizes, membership and the pop order must match,
-// and the heap must be valid whenever the hole is filled.
+// pop_leaving_hole(): the root stays empty until the next push fills it (or any other change,
+// top(), or fill_hole() fills it as pop() would). Random sequences of every operation, on a
+// binary and a 4-ary heap, against a std::set of (key, id): sizes, membership and the pop order
+// must match, and the heap must stay valid, below the hole while there is one.
 template <unsigned Arity>
 void check_hole_against_ordered_set(std::uint32_t seed) {
   constexpr std::uint32_t kIds = 300;
@@ -154,6 +154,7 @@ void check_hole_against_ordered_set(std::uint32_t seed) {
       case 1:  // the search's pattern: pop, then insert successors
         if (!reference.empty()) {
           ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop_leaving_hole()));
+          ASSERT_TRUE(heap.valid());  // below the hole
           left_hole = true;
         }
         break;
@@ -178,12 +179,12 @@ void check_hole_against_ordered_set(std::uint32_t seed) {
           ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop()));
         }
         break;
-      case 6:
-        heap.fill_hole();
-        ASSERT_TRUE(heap.valid());
+      case 6:  // top_key() fills the hole itself; fill_hole() does it explicitly
+        if (rng() % 2 == 0) heap.fill_hole();
         if (!reference.empty()) {
           ASSERT_EQ(heap.top_key(), reference.begin()->first);
         }
+        ASSERT_TRUE(heap.valid());
         break;
       default:  // a re-key of everything, as between ARA* passes
         if (op % 50 == 0) {

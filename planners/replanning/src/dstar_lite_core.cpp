@@ -156,9 +156,7 @@ void DStarLiteCore::next_closed() {
 
 void DStarLiteCore::expand_until_start_consistent() {
   const std::uint32_t start_i = index(start_);
-  while (true) {
-    open_.fill_hole();  // left by the last expansion if no neighbour was inserted
-    if (open_.empty() || !(before_start(open_.top_key(), start_key()) || rhs_[start_i] > g_[start_i])) break;
+  while (!open_.empty() && (before_start(open_.top_key(), start_key()) || rhs_[start_i] > g_[start_i])) {
     const std::uint32_t u = open_.top_id();
     const DStarKey k_old = open_.top_key();
     const DStarKey k_new = key(u);

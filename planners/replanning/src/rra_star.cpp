@@ -53,9 +53,7 @@ void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
 
 void RraStar::search() {
   const std::uint32_t r = index(robot_);
-  while (!open_.empty()) {
-    open_.fill_hole();  // left by the last pop if no successor was inserted
-    if (!(open_.top_key().f_value() < g_[r])) break;
+  while (!open_.empty() && open_.top_key().f_value() < g_[r]) {
     const std::uint32_t p = open_.pop_leaving_hole();  // the first successor inserted fills it
     heap_pos_[p] = kClosed;
     ++expanded_;
@@ -75,7 +73,6 @@ void RraStar::search() {
       }
     }
   }
-  open_.fill_hole();
 }
 
 void RraStar::reopen(std::uint32_t s) {

@@ -44,9 +44,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
 
   while (true) {
     // ImprovePath (ARA*): expand until the target has the smallest priority.
-    while (!open_.empty()) {
-      open_.fill_hole();  // left by the last pop if no successor was inserted
-      if (!(priority(target_i).f_bits() > open_.top_key().f_bits())) break;
+    while (!open_.empty() && priority(target_i).f_bits() > open_.top_key().f_bits()) {
       const std::uint32_t s = open_.pop_leaving_hole();  // the first successor inserted fills it
       mark[s] |= kClosedInPass | kExpanded;
       ++expanded;
@@ -66,7 +64,6 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
         }
       });
     }
-    open_.fill_hole();
     if (eps <= 1.0) break;
     eps = std::max(1.0, eps - params.epsilon_step);
     // Next pass: CLOSED = {}, OPEN = OPEN u INCONS, every priority recomputed for the new eps.

@@ -40,13 +40,14 @@ class IndexedHeap {
 
   bool empty() const noexcept { return heap_.size() == hole_; }
   std::size_t size() const noexcept { return heap_.size() - hole_; }
-  // top(), top_key(), top_id(), entries() and valid() need the hole filled (fill_hole()).
-  const Entry& top() const noexcept {
-    assert(!empty() && !hole_);
+  // Not const: a hole left by pop_leaving_hole() is filled first.
+  const Entry& top() {
+    fill_hole();
+    assert(!heap_.empty());
     return heap_.front();
   }
-  const Key& top_key() const noexcept { return key_in(top()); }
-  std::uint32_t top_id() const noexcept { return id_in(top()); }
+  const Key& top_key() { return key_in(top()); }
+  std::uint32_t top_id() { return id_in(top()); }
   bool contains(std::uint32_t id) const noexcept { return (*pos_)[id] >= 0; }
   const Key& key_of(std::uint32_t id) const noexcept { return key_in(heap_[static_cast<std::size_t>((*pos_)[id])]); }
   std::size_t capacity_bytes() const noexcept { return heap_.capacity() * sizeof(Entry); }
@@ -103,8 +104,8 @@ class IndexedHeap {
 
   // pop() that leaves the root empty for the next push(), which then fills it with one sift-down
   // from the root: a best-first search pops a state and then inserts its successors, and this
-  // saves the pop's descent to a leaf and the insert's sift-up. Every other change, and
-  // fill_hole(), first fills the root as pop() would; the pop order is the same either way.
+  // saves the pop's descent to a leaf and the insert's sift-up. Every other change, top(), and
+  // fill_hole() first fill the root as pop() would; the pop order is the same either way.
   std::uint32_t pop_leaving_hole() {
     fill_hole();
     assert(!heap_.empty());
@@ -171,12 +172,12 @@ class IndexedHeap {
     heapify();
   }
 
-  // Debug check of the heap property and the position index.
+  // Debug check of the heap property and the position index (below the root while it is a hole).
   bool valid() const {
-    if (hole_) return false;
-    for (std::size_t i = 0; i < heap_.size(); ++i) {
+    for (std::size_t i = hole_ ? 1 : 0; i < heap_.size(); ++i) {
       if ((*pos_)[id_in(heap_[i])] != static_cast<std::int32_t>(i)) return false;
-      if (i > 0 && less_(key_in(heap_[i]), key_in(heap_[(i - 1) / Arity]))) return false;
+      const std::size_t parent = (i - 1) / Arity;
+      if (i > 0 && (parent > 0 || !hole_) && less_(key_in(heap_[i]), key_in(heap_[parent]))) return false;
     }
     return true;
   }
