@@ -3,8 +3,8 @@
 // one problem at a time (docs/benchmarks.md has the table). Each problem's time is its fastest of
 // the benchmark's iterations (noise on a shared machine only ever adds time); the counters are the
 // median, 90th percentile (nearest rank), mean and maximum of those per-problem times, in
-// milliseconds: the mean of a planner whose work varies 100x between problems is set by its few
-// heaviest ones, and p90 shows how many those are. Replanners: a full
+// milliseconds: where the work varies by orders of magnitude between problems (URA*: 84 to 270 k
+// expansions), the mean is set by the few heaviest, and p90 shows how heavy the tail is. Replanners: a full
 // traverse (initial plan, every sensing step and repair).
 #include <benchmark/benchmark.h>
 

@@ -94,11 +94,8 @@ class IndexedHeap {
   }
 
   std::uint32_t pop() {
+    const std::uint32_t id = pop_leaving_hole();
     fill_hole();
-    assert(!heap_.empty());
-    const std::uint32_t id = id_in(heap_.front());
-    (*pos_)[id] = kNotQueued;
-    remove_root();
     return id;
   }
 
@@ -174,10 +171,12 @@ class IndexedHeap {
 
   // Debug check of the heap property and the position index (below the root while it is a hole).
   bool valid() const {
-    for (std::size_t i = hole_ ? 1 : 0; i < heap_.size(); ++i) {
+    const std::size_t first = hole_ ? 1 : 0;  // a hole's slot holds a stale copy
+    for (std::size_t i = first; i < heap_.size(); ++i) {
       if ((*pos_)[id_in(heap_[i])] != static_cast<std::int32_t>(i)) return false;
+      if (i == 0) continue;
       const std::size_t parent = (i - 1) / Arity;
-      if (i > 0 && (parent > 0 || !hole_) && less_(key_in(heap_[i]), key_in(heap_[parent]))) return false;
+      if (parent >= first && less_(key_in(heap_[i]), key_in(heap_[parent]))) return false;
     }
     return true;
   }
