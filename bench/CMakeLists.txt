@@ -1,5 +1,6 @@
 add_executable(urabench_bench bench_main.cpp reference_bench.cpp queue_bench.cpp heuristic_bench.cpp planner_bench.cpp scaling_bench.cpp
-               replanning_bench.cpp harness_bench.cpp per_problem_bench.cpp)
+               replanning_bench.cpp harness_bench.cpp per_problem_bench.cpp
+               cold_query_bench.cpp)
 target_link_libraries(urabench_bench PRIVATE urabench::planners urabench::replanning urabench::datasets urabench::harness
                       benchmark::benchmark
                       urabench::warnings)

@@ -37,7 +37,7 @@ std::vector<double> random_keys(std::size_t n, std::uint32_t seed) {
 template <class Q>
 void BM_QueuePushPop(benchmark::State& state) {
   const auto n = static_cast<std::uint32_t>(state.range(0));
-  std::vector<std::int32_t> pos(n, kNotQueued);
+  urabench::planners::search::PositionArray pos(n, kNotQueued);
   Q queue(&pos);
   const std::vector<double> keys = random_keys(n, 1);
   for (auto _ : state) {
@@ -51,7 +51,7 @@ void BM_QueuePushPop(benchmark::State& state) {
 template <class Q>
 void BM_QueueDecreaseKey(benchmark::State& state) {
   const auto n = static_cast<std::uint32_t>(state.range(0));
-  std::vector<std::int32_t> pos(n, kNotQueued);
+  urabench::planners::search::PositionArray pos(n, kNotQueued);
   Q queue(&pos);
   for (std::uint32_t i = 0; i < n; ++i) queue.push(i, 1e12 + i);
   std::mt19937 rng(2);
@@ -67,7 +67,7 @@ void BM_QueueDecreaseKey(benchmark::State& state) {
 template <class Q>
 void BM_QueueTrace(benchmark::State& state) {
   const auto n = static_cast<std::uint32_t>(state.range(0));
-  std::vector<std::int32_t> pos(n, kNotQueued);
+  urabench::planners::search::PositionArray pos(n, kNotQueued);
   Q queue(&pos);
   std::vector<double> current(n);
   std::mt19937 rng(3);

@@ -1,7 +1,7 @@
 urabench_library(datasets
   SOURCES src/data_root.cpp src/layouts.cpp src/scene.cpp src/synthetic.cpp src/components.cpp
           src/problems_csv.cpp src/problem_generator.cpp src/authors_points.cpp src/keypoints.cpp
-          src/probability_source.cpp src/simulated_source.cpp
+          src/probability_source.cpp src/simulated_source.cpp src/movingai.cpp
   DEPS urabench::core nlohmann_json::nlohmann_json fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)
 # The shared data samples beside the checkout, the last place data_root() looks.
 target_compile_definitions(urabench_datasets PRIVATE

@@ -66,6 +66,10 @@ const std::vector<Column>& columns() {
       {"worst_replan_seconds", [](const Record& r) { return fmt::format("{:.6g}", r.worst_replan_seconds); }},
       {"failure", [](const Record& r) { return quote(r.failure); }},
       {"error", [](const Record& r) { return quote(r.error); }},
+      {"bucket", [](const Record& r) { return r.bucket ? std::to_string(*r.bucket) : std::string(); }},
+      {"optimal_length", [](const Record& r) { return num(r.optimal_length); }},
+      {"optimal_tolerance", [](const Record& r) { return r.optimal_length ? fmt::format("{:.3g}", r.optimal_tolerance) : std::string(); }},
+      {"optimality_failure", [](const Record& r) { return quote(r.optimality_failure); }},
   };
   return cols;
 }
@@ -75,7 +79,7 @@ const std::vector<Column>& columns() {
 std::string Record::key() const { return fmt::format("{}/{}/{}/{}/{}", dataset, split, image, problem, planner); }
 
 nlohmann::json to_json(const Record& r) {
-  return {{"dataset", r.dataset}, {"split", r.split}, {"image", r.image}, {"problem", r.problem},
+  nlohmann::json j = {{"dataset", r.dataset}, {"split", r.split}, {"image", r.image}, {"problem", r.problem},
           {"planner", r.planner}, {"kind", r.kind}, {"params_hash", r.params_hash}, {"source", r.source},
           {"start", {r.start_x, r.start_y}}, {"goal", {r.goal_x, r.goal_y}},
           {"grid", {r.grid_width, r.grid_height}}, {"reached_goal", r.reached_goal},
@@ -85,6 +89,13 @@ nlohmann::json to_json(const Record& r) {
           {"iterations", r.iterations}, {"tree_size", r.tree_size}, {"steps", r.steps}, {"replans", r.replans},
           {"resets", r.resets}, {"initial_seconds", r.initial_seconds}, {"replan_seconds", r.replan_seconds},
           {"worst_replan_seconds", r.worst_replan_seconds}};
+  if (r.bucket) j["bucket"] = *r.bucket;
+  if (r.optimal_length) {
+    j["optimal_length"] = *r.optimal_length;
+    j["optimal_tolerance"] = r.optimal_tolerance;
+  }
+  if (!r.optimality_failure.empty()) j["optimality_failure"] = r.optimality_failure;
+  return j;
 }
 
 Record record_from_json(const nlohmann::json& j) {
@@ -122,6 +133,10 @@ Record record_from_json(const nlohmann::json& j) {
     r.initial_seconds = j.value("initial_seconds", 0.0);
     r.replan_seconds = j.value("replan_seconds", 0.0);
     r.worst_replan_seconds = j.value("worst_replan_seconds", 0.0);
+    if (j.contains("bucket") && !j.at("bucket").is_null()) r.bucket = j.at("bucket").get<int>();
+    r.optimal_length = opt_from(j, "optimal_length");
+    r.optimal_tolerance = j.value("optimal_tolerance", 0.0);
+    r.optimality_failure = j.value("optimality_failure", "");
   } catch (const nlohmann::json::exception& e) {
     throw core::InputError(fmt::format("malformed record: {}", e.what()));
   }

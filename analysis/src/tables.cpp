@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 
+#include "urabench/analysis/optimality_table.hpp"
 #include "urabench/core/error.hpp"
 
 namespace urabench::analysis {
@@ -221,6 +222,13 @@ std::string write_tables(const std::filesystem::path& dir, const std::vector<Rec
     write_file_atomic(dir / fmt::format("table_{}.md", kind), md);
     write_file_atomic(dir / fmt::format("table_{}.tex", kind), table_latex(rows, kind));
     write_file_atomic(dir / fmt::format("table_{}.csv", kind), table_csv(rows, kind));
+    all += md + "\n";
+  }
+  if (const auto optima = summarize_optimality(records); !optima.empty()) {
+    const std::string md = optimality_markdown(optima);
+    write_file_atomic(dir / "table_optimality.md", md);
+    write_file_atomic(dir / "table_optimality.tex", optimality_latex(optima));
+    write_file_atomic(dir / "table_optimality.csv", optimality_csv(optima));
     all += md + "\n";
   }
   return all;

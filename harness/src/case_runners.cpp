@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/core/error.hpp"
 #include "urabench/planners/registry.hpp"
@@ -31,6 +33,9 @@ analysis::Record base_record(const CaseContext& c) {
   r.goal_y = p.goal.y;
   r.grid_width = p.grid_width;
   r.grid_height = p.grid_height;
+  r.bucket = p.bucket;
+  r.optimal_length = p.optimal_length;
+  r.optimal_tolerance = p.optimal_length ? p.optimal_tolerance : 0.0;
   return r;
 }
 
@@ -66,6 +71,15 @@ CaseOutcome run_static(planners::StaticPlanner& planner, const CaseContext& c) {
   out.record.iterations = res.stats.iterations;
   out.record.tree_size = res.stats.tree_size;
   out.record.seconds = res.stats.seconds;
+  if (c.blueprint.optimal && c.problem.optimal_length) {
+    const double optimal = *c.problem.optimal_length;
+    if (!res.reached_goal) {
+      out.record.optimality_failure = fmt::format("no path found, but the optimal length is {}", optimal);
+    } else if (std::abs(res.cost - optimal) > c.problem.optimal_tolerance) {
+      out.record.optimality_failure = fmt::format("cost {:.9f} differs from the optimal length {} by {:.3g} (tolerance {:.3g})",
+                                                  res.cost, optimal, res.cost - optimal, c.problem.optimal_tolerance);
+    }
+  }
   out.path = std::move(res.path);
   return out;
 }
@@ -77,10 +91,31 @@ std::vector<PlannerBlueprint> make_blueprints(const Experiment& e) {
   for (const PlannerSpec& s : e.planners) {
     const auto planner = planners::make_static_planner(s.name, s.params);
     out.push_back({PlannerKind::static_planner, s.name, s.label, s.params,
-                   hash_hex(s.name + planner->parameters().dump())});
+                   hash_hex(s.name + planner->parameters().dump()), planner->optimal()});
   }
   append_replanner_blueprints(e, out);
   return out;
+}
+
+PlannerBlueprint follow_movement_rule(const PlannerBlueprint& b, bool corner_cutting, const std::string& dataset) {
+  const auto refuse = [&](const std::string& why) {
+    return core::InputError(fmt::format(
+        "planner '{}' ({}) cannot follow the movement rule of dataset '{}' (8-connected, corner cutting {}): {}; "
+        "leave it out of this experiment, or set corner_cutting = {} on the dataset",
+        b.label, b.name, dataset, corner_cutting ? "allowed" : "forbidden", why, corner_cutting ? "false" : "true"));
+  };
+  if (b.kind != PlannerKind::static_planner) throw refuse("replanners have no corner_cutting parameter");
+  PlannerBlueprint v = b;
+  if (!v.params.contains("corner_cutting")) v.params["corner_cutting"] = corner_cutting;
+  std::unique_ptr<planners::StaticPlanner> planner;
+  try {
+    planner = planners::make_static_planner(v.name, v.params);
+  } catch (const core::InputError&) {
+    throw refuse("it has no corner_cutting parameter");
+  }
+  v.params_hash = hash_hex(v.name + planner->parameters().dump());
+  v.optimal = planner->optimal();
+  return v;
 }
 
 planners::StaticPlanner& PlannerSet::static_planner(std::size_t i) {

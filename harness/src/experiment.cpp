@@ -10,6 +10,7 @@
 
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/datasets/movingai.hpp"
 
 namespace urabench::harness {
 namespace {
@@ -70,6 +71,42 @@ std::vector<PlannerSpec> parse_planners(const json& j, const std::string& key, c
   return out;
 }
 
+DatasetSpec parse_dataset(const json& d, const std::filesystem::path& file, const std::string& w) {
+  DatasetSpec s;
+  if (!d.is_object()) throw InputError(fmt::format("{}: expected a table", w));
+  s.type = get<std::string>(d, "type", "images", w);
+  if (s.type == "movingai") {
+    require_keys(d, {"type", "name", "path", "buckets", "max_maps", "max_problems_per_map", "corner_cutting",
+                     "required"},
+                 w);
+    s.name = get<std::string>(d, "name", "movingai", w);
+    s.split = "scen";
+    const std::string path = get<std::string>(d, "path", "", w);
+    if (path.empty()) throw InputError(w + ": 'path' (a folder of .map/.map.scen pairs or one .scen file) is required");
+    s.path = resolve_project_path(path, file);
+    s.buckets = get<std::string>(d, "buckets", "all", w);
+    (void)datasets::movingai::parse_buckets(s.buckets, w);
+    s.max_images = get<int>(d, "max_maps", 0, w);
+    s.max_problems_per_image = get<int>(d, "max_problems_per_map", 0, w);
+    s.corner_cutting = get<bool>(d, "corner_cutting", false, w);
+  } else if (s.type == "images") {
+    require_keys(d, {"type", "name", "split", "problems", "required", "max_images", "max_problems_per_image"}, w);
+    s.name = get<std::string>(d, "name", "", w);
+    if (s.name.empty()) throw InputError(w + ": 'name' is required");
+    s.split = get<std::string>(d, "split", "test", w);
+    const std::string problems = get<std::string>(d, "problems", "", w);
+    if (problems.empty()) throw InputError(w + ": 'problems' (a CSV under datasets/problems/) is required");
+    s.problems = resolve_project_path(problems, file);
+    s.max_images = get<int>(d, "max_images", 0, w);
+    s.max_problems_per_image = get<int>(d, "max_problems_per_image", 0, w);
+  } else {
+    throw InputError(fmt::format("{}: type '{}': expected \"images\" or \"movingai\"", w, s.type));
+  }
+  s.required = get<bool>(d, "required", false, w);
+  if (s.max_images < 0 || s.max_problems_per_image < 0) throw InputError(w + ": limits must be >= 0");
+  return s;
+}
+
 }  // namespace
 
 std::filesystem::path resolve_project_path(const std::filesystem::path& p, const std::filesystem::path& experiment_file) {
@@ -115,19 +152,7 @@ Experiment parse_experiment(const json& j, const std::filesystem::path& file) {
   int i = 0;
   for (const json& d : j.at("datasets")) {
     const std::string w = fmt::format("{}: datasets[{}]", where, i++);
-    require_keys(d, {"name", "split", "problems", "required", "max_images", "max_problems_per_image"}, w);
-    DatasetSpec s;
-    s.name = get<std::string>(d, "name", "", w);
-    if (s.name.empty()) throw InputError(w + ": 'name' is required");
-    s.split = get<std::string>(d, "split", "test", w);
-    const std::string problems = get<std::string>(d, "problems", "", w);
-    if (problems.empty()) throw InputError(w + ": 'problems' (a CSV under datasets/problems/) is required");
-    s.problems = resolve_project_path(problems, file);
-    s.required = get<bool>(d, "required", false, w);
-    s.max_images = get<int>(d, "max_images", 0, w);
-    s.max_problems_per_image = get<int>(d, "max_problems_per_image", 0, w);
-    if (s.max_images < 0 || s.max_problems_per_image < 0) throw InputError(w + ": limits must be >= 0");
-    e.datasets.push_back(std::move(s));
+    e.datasets.push_back(parse_dataset(d, file, w));
   }
   e.planners = parse_planners(j, "planners", where);
   e.replanners = parse_planners(j, "replanners", where);

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numeric>
 
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/analysis/tables.hpp"
@@ -22,6 +23,7 @@
 #include "urabench/datasets/problems.hpp"
 #include "urabench/harness/case_runners.hpp"
 #include "urabench/harness/manifest.hpp"
+#include "urabench/harness/movingai_cases.hpp"
 #include "urabench/harness/progress.hpp"
 #include "urabench/harness/record_writer.hpp"
 
@@ -41,6 +43,8 @@ struct ImageWork {
   datasets::ImageRecord image;
   std::vector<datasets::Problem> problems;
   std::vector<std::size_t> cases;  // indices into the case list
+  std::optional<datasets::SceneMaps> maps;  // read while listing (MovingAI maps), else from the source
+  const std::vector<std::size_t>* planners = nullptr;  // the blueprint of each experiment planner here
 };
 
 struct Case {
@@ -115,14 +119,51 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
 
   // Planners are built once up front so that bad names or parameters fail before any work.
-  const std::vector<PlannerBlueprint> blueprints = make_blueprints(e);
+  std::vector<PlannerBlueprint> blueprints = make_blueprints(e);
   const auto source = datasets::make_probability_source(e.source);
   const auto root = datasets::data_root(options.data_root ? options.data_root : e.data_root);
 
   // Enumerate cases in a fixed order: datasets as configured, images by stem, problems by id, planners.
+  // A dataset with its own movement rule (MovingAI) runs each planner as a variant that follows it.
+  std::vector<std::size_t> as_configured(blueprints.size());
+  std::iota(as_configured.begin(), as_configured.end(), std::size_t{0});
+  std::map<bool, std::vector<std::size_t>> rule_variants;  // corner_cutting -> blueprint per planner
+  const std::size_t configured = blueprints.size();
   std::vector<ImageWork> images;
   std::vector<Case> cases;
+  const auto add_cases = [&](std::size_t img) {
+    const ImageWork& w = images[img];
+    for (std::size_t p = 0; p < w.problems.size(); ++p) {
+      for (std::size_t k = 0; k < configured; ++k) {
+        const auto& pr = w.problems[p];
+        cases.push_back({img, p, (*w.planners)[k],
+                         fmt::format("{}/{}/{}/{}/{}", pr.dataset, pr.split, pr.image, pr.id, blueprints[k].label)});
+      }
+    }
+  };
   for (const DatasetSpec& d : e.datasets) {
+    if (d.type == "movingai") {
+      std::error_code ec;
+      if (!fs::exists(d.path, ec)) {
+        const std::string why = fmt::format("dataset '{}': {} not found", d.name, d.path.string());
+        if (d.required) throw InputError(why);
+        fmt::print(stderr, "skipping: {}\n", why);
+        summary.skipped.push_back(why);
+        continue;
+      }
+      auto [variant, fresh] = rule_variants.try_emplace(d.corner_cutting);
+      if (fresh) {
+        for (std::size_t k = 0; k < configured; ++k) {
+          blueprints.push_back(follow_movement_rule(blueprints[k], d.corner_cutting, d.name));
+          variant->second.push_back(blueprints.size() - 1);
+        }
+      }
+      for (MovingAiMap& m : list_movingai(d)) {
+        images.push_back({std::move(m.image), std::move(m.problems), {}, std::move(m.maps), &variant->second});
+        add_cases(images.size() - 1);
+      }
+      continue;
+    }
     const bool synthetic = d.name == "synthetic";
     if (!synthetic && (!root || !datasets::dataset_present(d.name, *root))) {
       const std::string why = fmt::format("dataset '{}' not found under {}", d.name,
@@ -152,15 +193,9 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
       if (d.max_problems_per_image > 0 && problems.size() > static_cast<std::size_t>(d.max_problems_per_image)) {
         problems.resize(static_cast<std::size_t>(d.max_problems_per_image));
       }
-      images.push_back({std::move(record), std::move(problems), {}});
+      images.push_back({std::move(record), std::move(problems), {}, std::nullopt, &as_configured});
       ++taken;
-      const std::size_t img = images.size() - 1;
-      for (std::size_t p = 0; p < images[img].problems.size(); ++p) {
-        for (std::size_t k = 0; k < blueprints.size(); ++k) {
-          const auto& pr = images[img].problems[p];
-          cases.push_back({img, p, k, fmt::format("{}/{}/{}/{}/{}", pr.dataset, pr.split, pr.image, pr.id, blueprints[k].label)});
-        }
-      }
+      add_cases(images.size() - 1);
     }
   }
 
@@ -216,11 +251,13 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
       return;
     }
     const datasets::Problem& first = w->problems.front();
-    std::optional<datasets::SceneMaps> maps;
+    std::optional<datasets::SceneMaps> maps = std::move(w->maps);
     std::string load_error;
     try {
-      maps = source->load(w->image, first.grid_width, first.grid_height,
-                          case_seed(e.seed, w->image.dataset, w->image.split, w->image.stem));
+      if (!maps) {
+        maps = source->load(w->image, first.grid_width, first.grid_height,
+                            case_seed(e.seed, w->image.dataset, w->image.split, w->image.stem));
+      }
     } catch (const std::exception& ex) {
       load_error = ex.what();
     }
@@ -250,13 +287,17 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
   }
 
   const auto records = writer.finalize();
-  for (const auto& r : records) summary.errors += r.error.empty() ? 0 : 1;
+  for (const auto& r : records) {
+    summary.errors += r.error.empty() ? 0 : 1;
+    if (!r.optimality_failure.empty()) summary.optimality_failures.push_back(r.key() + ": " + r.optimality_failure);
+  }
   summary.tables_markdown =
       analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty));
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   manifest["status"] = summary.not_run > 0 ? "incomplete (time budget spent)" : "complete";
   manifest["cases"] = {{"in_shard", summary.cases}, {"ran", summary.ran},         {"resumed", summary.resumed},
-                       {"records", records.size()}, {"errors", summary.errors}, {"not_run", summary.not_run}};
+                       {"records", records.size()}, {"errors", summary.errors}, {"not_run", summary.not_run},
+                       {"optimality_failures", summary.optimality_failures.size()}};
   manifest["skipped"] = summary.skipped;
   manifest["seconds"] = summary.seconds;
   write_manifest(options.out, manifest);

@@ -129,7 +129,7 @@ double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, st
 
 nlohmann::json UraStarParams::to_json() const {
   return {{"alpha", alpha},   {"epsilon0", epsilon0},       {"epsilon_step", epsilon_step},
-          {"w_p", w_p},       {"w_d", w_d},                 {"corner_cutting", corner_cutting},
+          {"w_p", w_p},       {"w_d", w_d},
           {"time_budget_s", time_budget_s}};
 }
 
@@ -137,7 +137,7 @@ UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::st
   UraStarParams p = *this;
   ParamReader reader(overrides, planner);
   reader.read("alpha", p.alpha).read("epsilon0", p.epsilon0).read("epsilon_step", p.epsilon_step)
-      .read("w_p", p.w_p).read("w_d", p.w_d).read("corner_cutting", p.corner_cutting)
+      .read("w_p", p.w_p).read("w_d", p.w_d)
       .read("time_budget_s", p.time_budget_s);
   reader.finish();
   const auto fail = [&](const char* what) { throw core::InputError(planner + ": " + what); };

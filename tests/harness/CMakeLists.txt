@@ -5,7 +5,7 @@ add_dependencies(test_cli urabench)
 target_compile_definitions(test_cli PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
 
 urabench_test(test_run
-  SOURCES run_test.cpp
+  SOURCES run_test.cpp movingai_run_test.cpp
   DEPS urabench::analysis urabench::datasets)
 add_dependencies(test_run urabench)
 target_compile_definitions(test_run PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")

@@ -27,13 +27,19 @@ TEST(CommittedExperiments, AllLoadAndPointAtCommittedProblemFiles) {
     ASSERT_NO_THROW(e = urabench::harness::load_experiment(entry.path()));
     EXPECT_FALSE(e.datasets.empty());
     EXPECT_FALSE(e.planners.empty() && e.replanners.empty());
-    for (const auto& d : e.datasets) EXPECT_TRUE(fs::is_regular_file(d.problems)) << d.problems;
+    for (const auto& d : e.datasets) {
+      if (d.type == "movingai") {
+        EXPECT_FALSE(d.path.empty());  // data from the data root, checked when the run lists it
+      } else {
+        EXPECT_TRUE(fs::is_regular_file(d.problems)) << d.problems;
+      }
+    }
     for (const auto& p : e.planners) EXPECT_TRUE(planners.contains(p.name)) << p.name;
     for (const auto& p : e.replanners) EXPECT_TRUE(replanners.contains(p.name)) << p.name;
     names.insert(e.name);
   }
   // The main job, its halves, the MRD-only run the harness benchmark times, and the quick one.
-  for (const char* expected : {"paper", "paper-static", "paper-dynamic", "paper-mrd", "quick"}) {
+  for (const char* expected : {"paper", "paper-static", "paper-dynamic", "paper-mrd", "quick", "movingai"}) {
     EXPECT_TRUE(names.contains(expected)) << expected;
   }
 }

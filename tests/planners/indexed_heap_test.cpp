@@ -13,7 +13,7 @@ namespace {
 // Random push / update / remove / pop sequences checked against a std::set of (key, id).
 TEST(IndexedHeap, RandomOperationsMatchOrderedSet) {
   constexpr std::uint32_t kIds = 500;
-  std::vector<std::int32_t> pos(kIds, kNotQueued);
+  urabench::planners::search::PositionArray pos(kIds, kNotQueued);
   IndexedHeap<double> heap(&pos);
   std::set<std::pair<double, std::uint32_t>> reference;
   std::map<std::uint32_t, double> key;
@@ -52,7 +52,7 @@ TEST(IndexedHeap, RandomOperationsMatchOrderedSet) {
 }
 
 TEST(IndexedHeap, RebuildRestoresOrderAfterRekeying) {
-  std::vector<std::int32_t> pos(100, kNotQueued);
+  urabench::planners::search::PositionArray pos(100, kNotQueued);
   IndexedHeap<double> heap(&pos);
   for (std::uint32_t i = 0; i < 100; ++i) heap.push(i, static_cast<double>(i));
   heap.rebuild([](std::uint32_t id) { return 100.0 - id; });
@@ -64,7 +64,7 @@ TEST(IndexedHeap, RebuildRestoresOrderAfterRekeying) {
 // with new keys must give a valid heap (positions included) that pops in the new key order.
 TEST(IndexedHeap, PushUnorderedThenRebuildPopsInKeyOrder) {
   for (std::uint32_t seed = 1; seed <= 20; ++seed) {
-    std::vector<std::int32_t> pos(500, kNotQueued);
+    urabench::planners::search::PositionArray pos(500, kNotQueued);
     IndexedHeap<double, std::less<double>, 4> heap(&pos);
     std::uint64_t state = seed;
     const auto next = [&] {
@@ -93,7 +93,7 @@ TEST(IndexedHeap, PushUnorderedThenRebuildPopsInKeyOrder) {
 // queued) and the rest pops in the new key order.
 TEST(IndexedHeap, RebuildWithoutTakesOutTheColdEntries) {
   for (std::uint32_t seed = 1; seed <= 20; ++seed) {
-    std::vector<std::int32_t> pos(400, kNotQueued);
+    urabench::planners::search::PositionArray pos(400, kNotQueued);
     IndexedHeap<double, std::less<double>, 4> heap(&pos);
     std::mt19937 rng(seed);
     std::vector<double> key(400);
@@ -131,7 +131,7 @@ TEST(IndexedHeap, RebuildWithoutTakesOutTheColdEntries) {
 template <unsigned Arity>
 void check_hole_against_ordered_set(std::uint32_t seed) {
   constexpr std::uint32_t kIds = 300;
-  std::vector<std::int32_t> pos(kIds, kNotQueued);
+  urabench::planners::search::PositionArray pos(kIds, kNotQueued);
   IndexedHeap<double, std::less<double>, Arity> heap(&pos);
   std::set<std::pair<double, std::uint32_t>> reference;
   std::map<std::uint32_t, double> key;
@@ -214,7 +214,7 @@ TEST(IndexedHeap, PopLeavingHoleMatchesOrderedSet) {
 
 // A push into the hole takes the root's place: nothing else moves below a key that belongs there.
 TEST(IndexedHeap, PushIntoTheHoleBecomesTheTopWhenSmallest) {
-  std::vector<std::int32_t> pos(10, kNotQueued);
+  urabench::planners::search::PositionArray pos(10, kNotQueued);
   IndexedHeap<double, std::less<double>, 4> heap(&pos);
   for (std::uint32_t i = 1; i < 9; ++i) heap.push(i, 10.0 * i);
   EXPECT_EQ(heap.pop_leaving_hole(), 1u);
@@ -231,7 +231,7 @@ TEST(IndexedHeap, PushIntoTheHoleBecomesTheTopWhenSmallest) {
 }
 
 TEST(IndexedHeap, ClearResetsPositions) {
-  std::vector<std::int32_t> pos(10, kNotQueued);
+  urabench::planners::search::PositionArray pos(10, kNotQueued);
   IndexedHeap<double> heap(&pos);
   heap.push(3, 1.0);
   heap.push(7, 2.0);

@@ -114,7 +114,7 @@ TEST(TotalFKey, HeapPopsInTotalOrder) {
   constexpr std::uint32_t kIds = 400;
   using Heap = IndexedHeap<TotalFKey, std::less<TotalFKey>, 4>;
   static_assert(sizeof(Heap::Entry) == 16);
-  std::vector<std::int32_t> pos(kIds, kNotQueued);
+  urabench::planners::search::PositionArray pos(kIds, kNotQueued);
   Heap heap(&pos);
   std::set<std::tuple<double, float, std::uint32_t>> reference;
   std::vector<std::tuple<double, float, std::uint32_t>> current(kIds);
@@ -144,7 +144,7 @@ TEST(TotalFKey, HeapPopsInTotalOrder) {
 
 // Rebuilding with new keys (ARA*'s re-key between passes) keeps the carried ids right.
 TEST(TotalFKey, RebuildRekeysByTheCarriedId) {
-  std::vector<std::int32_t> pos(64, kNotQueued);
+  urabench::planners::search::PositionArray pos(64, kNotQueued);
   IndexedHeap<TotalFKey, std::less<TotalFKey>, 4> heap(&pos);
   for (std::uint32_t i = 0; i < 40; ++i) heap.push(i, TotalFKey::of(static_cast<double>(i), 0.0f, i));
   for (std::uint32_t i = 40; i < 64; ++i) heap.push_unordered(i, TotalFKey::of(0.0, 0.0f, i));

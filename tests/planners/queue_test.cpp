@@ -27,7 +27,7 @@ namespace {
 template <class Q>
 void check_against_set(bool monotone, std::uint32_t seed) {
   constexpr std::uint32_t kIds = 400;
-  std::vector<std::int32_t> pos(kIds, kNotQueued);
+  urabench::planners::search::PositionArray pos(kIds, kNotQueued);
   Q queue(&pos);
   std::set<std::pair<double, std::uint32_t>> reference;
   std::map<std::uint32_t, double> key;
@@ -85,7 +85,7 @@ TEST(Queues, RadixHeapMatchesOrderedSetOnMonotoneKeys) {
 }
 
 TEST(Queues, RadixHeapBucketsStayValid) {
-  std::vector<std::int32_t> pos(1000, kNotQueued);
+  urabench::planners::search::PositionArray pos(1000, kNotQueued);
   RadixHeap<double> heap(&pos);
   std::mt19937 rng(9);
   double floor = 0.0;
@@ -108,7 +108,7 @@ TEST(Queues, RadixHeapBucketsStayValid) {
 // from a higher radix before a lower one.
 TEST(Queues, CoarseRadixHeapOrdersAcrossRadixes) {
   constexpr unsigned kDrop = 44;
-  std::vector<std::int32_t> pos(2000, kNotQueued);
+  urabench::planners::search::PositionArray pos(2000, kNotQueued);
   RadixHeap<double, DoubleRadix<kDrop>> heap(&pos);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(1.0, 2.0);

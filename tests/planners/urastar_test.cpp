@@ -123,7 +123,10 @@ TEST(UraStar, ParametersOverrideAndUnknownKeysAreRejected) {
   EXPECT_DOUBLE_EQ(defaults.at("alpha").get<double>(), 1000.0);
   EXPECT_DOUBLE_EQ(defaults.at("epsilon0").get<double>(), 6.2);
   EXPECT_DOUBLE_EQ(defaults.at("epsilon_step").get<double>(), 0.8);
-  EXPECT_TRUE(defaults.at("corner_cutting").get<bool>());
+  // On the continuous map every cell may be entered, so a corner rule would never remove a move:
+  // URA* has no such parameter (it was read and hashed but never consulted).
+  EXPECT_FALSE(defaults.contains("corner_cutting"));
+  EXPECT_THROW(make_static_planner("urastar", {{"corner_cutting", false}}), core::InputError);
   EXPECT_THROW(make_static_planner("urastar", {{"alpah", 1.0}}), core::InputError);
   EXPECT_THROW(make_static_planner("urastar", {{"alpha", "big"}}), core::InputError);
   EXPECT_THROW(make_static_planner("urastar", {{"epsilon0", 0.5}}), core::InputError);

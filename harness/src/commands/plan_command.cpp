@@ -11,6 +11,7 @@
 #include "urabench/core/error.hpp"
 #include "urabench/harness/cli_parse.hpp"
 #include "urabench/harness/commands.hpp"
+#include "urabench/harness/movingai_cases.hpp"
 #include "urabench/harness/planning_input.hpp"
 #include "urabench/planners/registry.hpp"
 
@@ -18,19 +19,50 @@ namespace urabench::harness {
 namespace {
 
 struct PlanOptions {
-  std::string prob, gt, start, goal, planner, out;
+  std::string prob, gt, map, start, goal, planner, out;
   int grid = 600;
+  bool grid_given = false;
   std::uint64_t seed = 1;
   std::vector<std::string> params;
 };
 
 nlohmann::json optional_json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
 
+// A MovingAI map at its native size, as its own ground truth.
+PlanningMaps load_movingai_maps(const std::string& file) {
+  datasets::SceneMaps scene = movingai_scene_maps(datasets::movingai::read_map(file));
+  return {std::move(scene.probability), std::move(scene.ground_truth)};
+}
+
+// The planner with the user's overrides; on a MovingAI map also with the benchmark's movement rule
+// (no corner cutting) unless --param corner_cutting says otherwise.
+std::unique_ptr<planners::StaticPlanner> make_planner(const PlanOptions& o, bool movingai) {
+  nlohmann::json params = parse_key_values(o.params, "--param");
+  auto planner = planners::make_static_planner(o.planner, params);  // the user's own mistakes first
+  if (!movingai || params.contains("corner_cutting")) return planner;
+  params["corner_cutting"] = false;
+  try {
+    return planners::make_static_planner(o.planner, params);
+  } catch (const core::InputError&) {
+    throw core::InputError(fmt::format(
+        "planner '{}' cannot follow MovingAI's movement rule (8-connected, no corner cutting): it has no "
+        "corner_cutting parameter",
+        o.planner));
+  }
+}
+
 void run_plan(const PlanOptions& o, int& exit_code) {
+  const bool movingai = !o.map.empty();
+  if (movingai == !o.prob.empty()) throw core::InputError("plan: give exactly one of --prob (with --gt) and --map");
+  if (movingai && !o.gt.empty()) throw core::InputError("plan: --gt does not apply to --map (the map is its own ground truth)");
+  if (movingai && o.grid_given) {
+    throw core::InputError("plan: --grid does not apply to --map (MovingAI maps are planned at their native size)");
+  }
   const PlanningMaps maps =
-      load_planning_maps(o.prob, o.gt.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.gt), o.grid);
+      movingai ? load_movingai_maps(o.map)
+               : load_planning_maps(o.prob, o.gt.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.gt), o.grid);
   const core::Cell start = parse_cell(o.start, "--start"), goal = parse_cell(o.goal, "--goal");
-  auto planner = planners::make_static_planner(o.planner, parse_key_values(o.params, "--param"));
+  auto planner = make_planner(o, movingai);
   planners::PlanningProblem problem{&maps.probability, start, goal, o.seed};
   const planners::PlanResult r = planner->plan(problem);
   const analysis::PathMetrics m = analysis::measure_path(
@@ -82,16 +114,22 @@ void run_plan(const PlanOptions& o, int& exit_code) {
 void add_plan_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan one start/goal problem with one planner; print JSON");
-  cmd->add_option("--prob", o->prob, "traversal-probability map (.png 8/16-bit, .tif float32, .npy)")->required();
+  cmd->add_option("--prob", o->prob, "traversal-probability map (.png 8/16-bit, .tif float32, .npy)");
+  cmd->add_option("--map", o->map,
+                  "a MovingAI .map instead of --prob/--gt: planned at its native size, no corner cutting by default");
   cmd->add_option("--gt", o->gt, "ground-truth mask (white = traversable), for path accuracy");
   cmd->add_option("--start", o->start, "start cell X,Y on the planning grid")->required();
   cmd->add_option("--goal", o->goal, "goal cell X,Y on the planning grid")->required();
   cmd->add_option("--planner", o->planner, "planner name (see `urabench planners`)")->default_val("urastar");
-  cmd->add_option("--grid", o->grid, "planning grid width in cells (height keeps the aspect ratio)")->default_val(600);
+  CLI::Option* grid = cmd->add_option("--grid", o->grid, "planning grid width in cells (height keeps the aspect ratio)")
+                          ->default_val(600);
   cmd->add_option("--seed", o->seed, "seed for sampling planners")->default_val(1);
   cmd->add_option("--param", o->params, "planner parameter override key=value (repeatable)");
   cmd->add_option("--out", o->out, "directory for a PNG overlay of the path");
-  cmd->callback([o, &exit_code] { run_plan(*o, exit_code); });
+  cmd->callback([o, grid, &exit_code] {
+    o->grid_given = grid->count() > 0;
+    run_plan(*o, exit_code);
+  });
 }
 
 }  // namespace urabench::harness

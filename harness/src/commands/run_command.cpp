@@ -55,6 +55,16 @@ void run(const RunCli& o, int& exit_code) {
     fmt::print(stderr, "{} case(s) could not run: see the 'error' column of {}/records.csv\n", s.errors, o.out);
     exit_code = 1;
   }
+  if (!s.optimality_failures.empty()) {
+    // Like Warthog's --checkopt: an optimal planner that misses a benchmark's optimum is a bug.
+    fmt::print(stderr, "optimality check FAILED for {} case(s) (an optimal planner missed the scenario's optimal length):\n",
+               s.optimality_failures.size());
+    for (std::size_t i = 0; i < std::min<std::size_t>(s.optimality_failures.size(), 10); ++i) {
+      fmt::print(stderr, "  {}\n", s.optimality_failures[i]);
+    }
+    if (s.optimality_failures.size() > 10) fmt::print(stderr, "  ... see 'optimality_failure' in {}/records.csv\n", o.out);
+    exit_code = 1;
+  }
   if (o.figures) write_run_figures(o.out, o.data);
 }
 

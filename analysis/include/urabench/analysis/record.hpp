@@ -33,6 +33,13 @@ struct Record {
   // Replanners
   std::uint64_t steps = 0, replans = 0, resets = 0;
   double initial_seconds = 0.0, replan_seconds = 0.0, worst_replan_seconds = 0.0;
+  // Benchmarks with known optima (MovingAI scenarios): the scenario's bucket and optimal length,
+  // and, for a planner that guarantees optimal paths, why its result failed that check (empty when
+  // it passed or was not checked). Absent from the JSON of problems without an optimum.
+  std::optional<int> bucket = std::nullopt;
+  std::optional<double> optimal_length = std::nullopt;
+  double optimal_tolerance = 0.0;  // how far a cost may lie from optimal_length and still be optimal
+  std::string optimality_failure;
 
   std::string key() const;  // "dataset/split/image/problem/planner"
 };

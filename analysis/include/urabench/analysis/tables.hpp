@@ -47,7 +47,8 @@ std::string table_markdown(const std::vector<SummaryRow>& rows, const std::strin
 std::string table_latex(const std::vector<SummaryRow>& rows, const std::string& kind);
 std::string table_csv(const std::vector<SummaryRow>& rows, const std::string& kind);
 
-// Writes table_static.{md,tex,csv} and table_dynamic.{md,tex,csv} (for the kinds present) into dir,
+// Writes table_static.{md,tex,csv} and table_dynamic.{md,tex,csv} (for the kinds present), and
+// table_optimality.{md,tex,csv} when records carry known optima (optimality_table.hpp), into dir,
 // each through a temporary file and a rename. Returns the Markdown of every table written.
 std::string write_tables(const std::filesystem::path& dir, const std::vector<Record>& records, FailurePenalty penalty);
 

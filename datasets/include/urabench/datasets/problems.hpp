@@ -2,6 +2,7 @@
 // Fixed start/goal problems: small CSV files committed under datasets/problems/.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ struct Problem {
   int grid_width = 600;
   int grid_height = 600;
   double snap_distance = 0.0;  // cells moved to reach a traversable cell (imported points)
+  // Benchmarks with known optima (MovingAI scenarios; not part of the CSV): the scenario's bucket,
+  // its optimal length, and how far a reproduced length may lie from it (movingai.hpp).
+  std::optional<int> bucket = std::nullopt;
+  std::optional<double> optimal_length = std::nullopt;
+  double optimal_tolerance = 0.0;
 };
 
 // CSV header: dataset,split,image,problem,start_x,start_y,goal_x,goal_y,grid_width,grid_height,snap_distance

@@ -28,8 +28,12 @@ struct PlannerBlueprint {
   std::string name, label;
   nlohmann::json params;  // overrides as written in the experiment
   std::string params_hash;  // of the parameters in effect
+  bool optimal = false;     // returns minimum-cost paths (StaticPlanner::optimal), checked against known optima
 };
 std::vector<PlannerBlueprint> make_blueprints(const Experiment& e);
+// `b` made to follow a dataset's movement rule: its overrides with corner_cutting set, unless the
+// experiment set it for this planner. Throws core::InputError for a planner without that parameter.
+PlannerBlueprint follow_movement_rule(const PlannerBlueprint& b, bool corner_cutting, const std::string& dataset);
 
 // One thread's planner instances (their workspaces are reused from case to case).
 class PlannerSet {

@@ -11,13 +11,22 @@
 
 namespace urabench::harness {
 
+// A dataset of an experiment. type "images" (the default): aerial images of a known layout or a
+// folder (datasets/dataset.hpp) with start/goal problems from a CSV. type "movingai": MovingAI maps
+// with their scenarios (datasets/movingai.hpp), planned at their native size with the benchmark's
+// movement rule, each map being its own ground truth.
 struct DatasetSpec {
-  std::string name;
-  std::string split = "test";
-  std::filesystem::path problems;  // resolved CSV path
+  std::string type = "images";
+  std::string name;                // images: the layout or folder name; movingai: a label ("movingai")
+  std::string split = "test";      // movingai: "scen"
+  std::filesystem::path problems;  // images: resolved CSV path
   bool required = false;           // missing data is an error instead of a skip
-  int max_images = 0;              // 0 = all
-  int max_problems_per_image = 0;  // 0 = all
+  int max_images = 0;              // 0 = all (images, or maps)
+  int max_problems_per_image = 0;  // 0 = all (problems per image, or scenarios per map)
+  // movingai only
+  std::filesystem::path path;      // a folder of X.map beside X.map.scen, or one .scen file
+  std::string buckets = "all";     // "all", "B" or "B1-B2" (inclusive)
+  bool corner_cutting = false;     // false: a diagonal move needs both side cells passable (MovingAI's rule)
 };
 
 struct PlannerSpec {

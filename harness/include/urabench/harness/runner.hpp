@@ -29,6 +29,8 @@ struct RunSummary {
   std::size_t resumed = 0;    // already in the records
   std::size_t errors = 0;     // error records among all records
   std::size_t not_run = 0;    // left unscheduled because the time budget was spent
+  // Records of optimal planners whose cost missed a known optimum (MovingAI), with their keys and reasons.
+  std::vector<std::string> optimality_failures;
   std::optional<double> not_run_seconds;  // estimated wall time they need (from the cases that ran)
   std::vector<std::string> skipped;  // datasets not present, with the reason
   std::string tables_markdown;

@@ -27,6 +27,7 @@ class AStar final : public StaticPlanner {
   std::string_view name() const override { return name_; }
   nlohmann::json parameters() const override { return params_.to_json(); }
   PlanResult plan(const PlanningProblem& problem) override;
+  bool optimal() const override { return params_.weight == 1.0 && params_.heuristic != search::HeuristicKind::authors; }
   const AStarParams& params() const { return params_; }
 
  private:

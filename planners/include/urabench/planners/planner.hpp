@@ -60,6 +60,10 @@ class StaticPlanner {
   // Plans one problem. Throws core::InputError for a malformed problem (no grid, start or goal
   // outside it); a problem without a solution is a failed PlanResult, not an error.
   virtual PlanResult plan(const PlanningProblem& problem) = 0;
+  // True when, with the parameters in effect, every path returned is a minimum-cost path of the
+  // planner's own map and movement rule (Dijkstra; A* with weight 1 and an admissible heuristic).
+  // Benchmarks with known optima check such planners' costs against them.
+  virtual bool optimal() const { return false; }
 };
 
 // Throws core::InputError unless the problem has a grid and both end points lie inside it.

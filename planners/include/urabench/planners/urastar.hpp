@@ -25,9 +25,6 @@ struct UraStarParams {
   double epsilon_step = 0.8;  // decrease per pass (authors' code)
   double w_p = 1.0;           // weight of the traversability cost 1 - M(s) (the paper's cost)
   double w_d = 0.0;           // weight of the step length (0: the paper's cost has no distance term)
-  // Kept for parity with the A* family: on the continuous map every cell may be entered, so the
-  // rule never removes a move.
-  bool corner_cutting = true;
   double time_budget_s = 0.0;  // 0: run every pass; else stop after the pass in which it ran out
 
   nlohmann::json to_json() const;

@@ -26,8 +26,7 @@ class AraWorkspace {
   // Makes room for n cells and starts a new search (OPEN is the caller's heap).
   void begin(std::size_t n) {
     if (cells.cell.size() != n) {
-      cells.cell.assign(n, SearchCell{0.0, kNoParent, 0});
-      cells.heap_pos.assign(n, kNotQueued);
+      cells.resize_untouched(n);  // every stamp 0, below any base_: untouched
       closed_mark_ = 0;
     }
     if (closed_mark_ >= kStampLimit) {

@@ -24,17 +24,21 @@ struct SearchCell {
 };
 static_assert(sizeof(SearchCell) == 16);
 
+// Both per-cell arrays live in zero-page storage (zero_page_allocator.hpp): sizing them to a new grid
+// writes nothing, a zero stamp reads as "untouched", and a cell's heap slot is set by touch() before
+// any read. A first search therefore costs what it touches, not O(cells).
+using SearchCellArray = std::vector<SearchCell, ZeroPageAllocator<SearchCell>>;
+
 struct GridWorkspace {
-  std::vector<SearchCell> cell;
-  std::vector<std::int32_t> heap_pos;  // >= 0 queued, kNotQueued, or kClosed (the queues index it)
+  SearchCellArray cell;
+  PositionArray heap_pos;  // >= 0 queued, kNotQueued, or kClosed (the queues index it)
   std::uint32_t generation = 0;
   std::vector<std::uint32_t> lifo;  // scratch stack of the A* core's immediate expansion
 
   // Makes room for n cells and starts a new search.
   void begin(std::size_t n) {
     if (cell.size() != n) {
-      cell.assign(n, SearchCell{0.0, kNoParent, 0});
-      heap_pos.assign(n, kNotQueued);
+      resize_untouched(n);
       generation = 0;
     }
     if (++generation == 0) {  // wrapped: invalidate everything once every 2^32 searches
@@ -53,6 +57,13 @@ struct GridWorkspace {
     }
   }
   bool touched(std::uint32_t i) const { return cell[i].stamp == generation; }
+  // Fresh zeroed arrays of n cells (every stamp 0), the old ones released first.
+  void resize_untouched(std::size_t n) {
+    cell = SearchCellArray();
+    heap_pos = PositionArray();
+    cell = SearchCellArray(n);
+    heap_pos = PositionArray(n);
+  }
   double g_of(std::uint32_t i) const {
     return touched(i) ? cell[i].g : std::numeric_limits<double>::infinity();
   }

@@ -11,9 +11,15 @@
 #include <utility>
 #include <vector>
 
+#include "urabench/planners/search/zero_page_allocator.hpp"
+
 namespace urabench::planners::search {
 
 inline constexpr std::int32_t kNotQueued = -1;
+
+// The queues' position index: one slot per cell, in zero-page storage so that a workspace sized to
+// a large grid costs nothing until cells are touched (slots are written before they are read).
+using PositionArray = std::vector<std::int32_t, ZeroPageAllocator<std::int32_t>>;
 
 // A key that names its id (TotalFKey) is stored as the heap entry itself, with no id beside it.
 template <class Key>
@@ -35,8 +41,8 @@ class IndexedHeap {
   using Entry = std::conditional_t<KeyCarriesId<Key>, Key, KeyIdEntry<Key>>;
 
   // positions: one slot per id, shared with the caller; kNotQueued means "not in this heap".
-  explicit IndexedHeap(std::vector<std::int32_t>* positions = nullptr) : pos_(positions) {}
-  void bind(std::vector<std::int32_t>* positions) { pos_ = positions; }
+  explicit IndexedHeap(PositionArray* positions = nullptr) : pos_(positions) {}
+  void bind(PositionArray* positions) { pos_ = positions; }
 
   bool empty() const noexcept { return heap_.size() == hole_; }
   std::size_t size() const noexcept { return heap_.size() - hole_; }
@@ -268,7 +274,7 @@ class IndexedHeap {
     place(i, e);
   }
 
-  std::vector<std::int32_t>* pos_;
+  PositionArray* pos_;
   std::vector<Entry> heap_;  // with a hole, heap_[0] is the popped entry's stale copy
   bool hole_ = false;
   [[no_unique_address]] Less less_{};

@@ -24,9 +24,9 @@ class LazyQueue {
     std::uint32_t id;
   };
 
-  explicit LazyQueue(std::vector<std::int32_t>* positions = nullptr) { bind(positions); }
+  explicit LazyQueue(PositionArray* positions = nullptr) { bind(positions); }
   // The current keys live beside the caller's slots, one per id.
-  void bind(std::vector<std::int32_t>* positions) {
+  void bind(PositionArray* positions) {
     pos_ = positions;
     if (pos_ != nullptr && current_.size() < pos_->size()) current_.resize(pos_->size());
   }
@@ -98,7 +98,7 @@ class LazyQueue {
     while ((*pos_)[heap_.top().id] < 0 || !same(heap_.top().key, current_[heap_.top().id])) heap_.pop();
   }
 
-  std::vector<std::int32_t>* pos_ = nullptr;
+  PositionArray* pos_ = nullptr;
   std::vector<Key> current_;
   Heap heap_;
   std::size_t live_ = 0;

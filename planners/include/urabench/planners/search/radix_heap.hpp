@@ -35,8 +35,8 @@ class RadixHeap {
     std::uint32_t id;
   };
 
-  explicit RadixHeap(std::vector<std::int32_t>* positions = nullptr) : pos_(positions) {}
-  void bind(std::vector<std::int32_t>* positions) { pos_ = positions; }
+  explicit RadixHeap(PositionArray* positions = nullptr) : pos_(positions) {}
+  void bind(PositionArray* positions) { pos_ = positions; }
 
   bool empty() const noexcept { return size_ == 0; }
   std::size_t size() const noexcept { return size_; }
@@ -202,7 +202,7 @@ class RadixHeap {
     occupied_ &= ~(std::uint64_t{1} << (b - 1));
   }
 
-  std::vector<std::int32_t>* pos_;
+  PositionArray* pos_;
   std::array<Bucket, kBuckets> buckets_;
   std::uint64_t occupied_ = 0;  // bit b - 1 set iff bucket b > 0 is non-empty
   std::uint64_t last_ = 0;

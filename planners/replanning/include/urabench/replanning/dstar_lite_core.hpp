@@ -58,7 +58,7 @@ class DStarLiteCore {
   // workspace and leaves its cost-to-goal in g; then seed_from_tree() takes that g as the seed.
   struct TreeWorkspace {
     std::vector<double>& g;                // infinity everywhere on loan; on return, the seed g
-    std::vector<std::int32_t>& positions;  // kNotQueued everywhere on loan; anything on return
+    planners::search::PositionArray& positions;  // kNotQueued everywhere on loan; anything on return
     std::vector<std::uint8_t>& marks;      // 0 everywhere on loan; anything on return
   };
   TreeWorkspace lend_tree_workspace();
@@ -133,7 +133,7 @@ class DStarLiteCore {
   ReplanHeuristic h_{};
   double start_goal_distance_ = 0.0;  // h_.goal_distance(start_), kept with start_ and h_
   std::vector<double> g_, rhs_;
-  std::vector<std::int32_t> heap_pos_;
+  planners::search::PositionArray heap_pos_;
   planners::search::IndexedHeap<DStarKey, std::less<DStarKey>, 4> open_;
   bool bounded_ = false;
   bool merge_pending_ = false;  // INCONS joins OPEN at the next search

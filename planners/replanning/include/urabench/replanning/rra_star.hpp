@@ -61,7 +61,7 @@ class RraStar final : public Replanner {
   core::Cell robot_{}, goal_{};
   ReplanHeuristic h_{};
   std::vector<double> g_;
-  std::vector<std::int32_t> heap_pos_;  // >= 0 open, kNotQueued unvisited, kClosed closed
+  planners::search::PositionArray heap_pos_;  // >= 0 open, kNotQueued unvisited, kClosed closed
   SearchTree tree_;                     // parent = next cell towards the goal
   // URA*'s queue (ordered_key.hpp): (f, h, cell id) in one 128-bit integer, 4-ary. Equal (f, h)
   // now pop by cell id, not by heap layout: on the MRD traverses up to 0.1 % more or fewer
