@@ -259,7 +259,7 @@ double optimal_length_tolerance(const Scenario& s) {
   const double magnitude = std::floor(std::log10(std::max(s.optimal_length, 1.0)));
   const int decimals = std::max(s.optimal_decimals, static_cast<int>(5.0 - magnitude));
   const double written = 0.5 * std::pow(10.0, -std::clamp(decimals, 0, 15));
-  return written + 1e-8 * (s.optimal_length / std::sqrt(2.0) + 1.0) + 1e-9;
+  return written + 1e-7 * (s.optimal_length + 1.0) + 1e-9;
 }
 
 std::vector<MapScenarios> list_benchmark(const fs::path& folder_or_scen) {

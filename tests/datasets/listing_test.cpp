@@ -55,7 +55,7 @@ TEST(SharedListing, MrdTestHas49LabelsAnd48Images) {
 TEST(SharedListing, MrdTrainResolvesJpegImagesAndPngLabels) {
   URABENCH_REQUIRE_SHARED(root);
   const auto records = ds::list_split("mrd", "train", root);
-  ASSERT_EQ(records.size(), 39u);
+  ASSERT_EQ(records.size(), 56u);  // SOURCES.md: 4 PNG + 52 JPEG images, PNG labels
   int png = 0, jpg = 0;
   for (const auto& r : records) {
     ASSERT_TRUE(r.image && r.label) << r.stem;
@@ -63,7 +63,7 @@ TEST(SharedListing, MrdTrainResolvesJpegImagesAndPngLabels) {
     EXPECT_EQ(r.label->extension(), ".png");
   }
   EXPECT_EQ(png, 4);
-  EXPECT_EQ(jpg, 35);
+  EXPECT_EQ(jpg, 52);
 }
 
 TEST(SharedListing, DeepGlobeTrainHasFourPairsAndMissingSplitsAreClear) {

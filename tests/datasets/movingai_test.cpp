@@ -111,14 +111,14 @@ TEST(MovingAiScenarios, ReadsFieldsTabsOrSpacesAndDecimals) {
   EXPECT_EQ(s[1].line, 4);
   EXPECT_EQ(s[1].bucket, 1);
   EXPECT_EQ(s[1].optimal_decimals, 0);
-  // Half a unit of the last written decimal, plus 1e-8 per possible diagonal.
-  EXPECT_NEAR(movingai::optimal_length_tolerance(s[0]), 0.5e-8 + 1e-8 * (3.82842712 / std::sqrt(2.0) + 1.0), 2e-9);
+  // Half a unit of the last written decimal, plus 1e-7 per unit of length.
+  EXPECT_NEAR(movingai::optimal_length_tolerance(s[0]), 0.5e-8 + 1e-7 * (3.82842712 + 1.0), 2e-9);
   movingai::Scenario maze;  // a long integer length: 4786.00, not 4786 +- 0.5
   maze.optimal_length = 4786;
-  EXPECT_LT(movingai::optimal_length_tolerance(maze), 0.006);
+  EXPECT_LT(movingai::optimal_length_tolerance(maze), 0.0056);
   EXPECT_GT(movingai::optimal_length_tolerance(maze), 0.005);
   // "3" is exact to 6 significant digits (3.00000): trailing zeros are dropped in the files.
-  EXPECT_NEAR(movingai::optimal_length_tolerance(s[1]), 0.5e-5, 1e-7);
+  EXPECT_NEAR(movingai::optimal_length_tolerance(s[1]), 0.5e-5 + 1e-7 * 4.0, 1e-8);
 
   const auto map = movingai::read_map(write(dir, "small.map", kSmallMap));
   EXPECT_NO_THROW(movingai::check_scenario(s[0], map, file));

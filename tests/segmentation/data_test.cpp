@@ -36,10 +36,10 @@ TEST(MrdSplit, ListsTheSharedSamples) {
   const fs::path root = fs::path(URABENCH_SHARED_DIR) / "datasets";
   if (!fs::is_directory(root / "mrd")) GTEST_SKIP() << "no shared MRD samples";
   const SplitListing train = list_mrd_split(root, "train");
-  EXPECT_EQ(train.pairs.size(), 39u);  // SOURCES.md: 4 PNG + 35 JPEG images
+  EXPECT_EQ(train.pairs.size(), 56u);  // SOURCES.md: 4 PNG + 52 JPEG images
   std::size_t jpg = 0;
   for (const auto& p : train.pairs) jpg += p.image.extension() == ".jpg";
-  EXPECT_EQ(jpg, 35u);
+  EXPECT_EQ(jpg, 52u);
   const SplitListing test = list_mrd_split(root, "test");
   EXPECT_EQ(test.pairs.size(), 48u);
   EXPECT_EQ(test.missing_image, std::vector<std::string>{"18178780_15"});

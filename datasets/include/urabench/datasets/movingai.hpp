@@ -63,8 +63,10 @@ std::vector<Scenario> read_scenarios(const std::filesystem::path& file);
 void check_scenario(const Scenario& s, const Map& map, const std::filesystem::path& scenario_file);
 
 // How far a reproduced optimal length may lie from the written one and still count as equal: the
-// rounding of the written value, plus 1e-8 per diagonal step for the rounding of sqrt(2) (at most
-// length / sqrt(2) diagonals), plus 1e-9 of slack for our own sum. The published files write 8
+// rounding of the written value, plus 1e-7 per unit of length for the precision the generator
+// computed with, plus 1e-9 of slack for our own sum. (Some published lengths were computed with a
+// single-precision sqrt(2), 2.4e-8 short, which moves their rounding: den520d's 235.764 is
+// 235.7645020 in double precision.) The published files write 8
 // decimals or 6 significant digits with trailing zeros dropped, so the written value's rounding is
 // half a unit of its last decimal, or of its 6th significant digit when that is finer ("4786" is
 // 4786.00 to within 0.005: a length off by one diagonal, 0.41, cannot pass).
