@@ -1,10 +1,11 @@
 urabench_library(harness
   SOURCES src/cli_parse.cpp src/planning_input.cpp src/experiment.cpp src/record_writer.cpp src/progress.cpp
-          src/manifest.cpp src/case_runners.cpp src/replanner_cases.cpp src/runner.cpp
+          src/manifest.cpp src/case_runners.cpp src/replanner_cases.cpp src/runner.cpp src/merge.cpp
           src/commands/plan_command.cpp src/commands/run_command.cpp
           src/commands/synth_command.cpp src/commands/problems_command.cpp
           src/commands/figures_command.cpp
           src/commands/compare_command.cpp
+          src/commands/merge_command.cpp
   DEPS urabench::core urabench::planners urabench::replanning urabench::analysis urabench::datasets CLI11::CLI11 nlohmann_json::nlohmann_json
        fmt::fmt TBB::tbb opencv_imgcodecs tomlplusplus::tomlplusplus)
 target_compile_definitions(urabench_harness PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,6 +11,8 @@ packages=(
 # Optional extras, on by default: LibTorch for segmentation, OMPL for the RRT* baseline.
 if [ "${URABENCH_WITH_TORCH:-ON}" != "OFF" ]; then packages+=(libtorch-dev); fi
 if [ "${URABENCH_WITH_OMPL:-ON}" != "OFF" ]; then packages+=(libompl-dev libboost-serialization-dev); fi
+# Off by default: a one-node Slurm cluster for scripts/slurm/test-local-cluster.sh (CI turns it on).
+if [ "${URABENCH_WITH_SLURM:-OFF}" = "ON" ]; then packages+=(slurm-wlm munge); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -14,12 +14,6 @@
 namespace urabench::analysis {
 namespace {
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-
 std::string problem_key(const Record& r) {
   return fmt::format("{}/{}/{}/{}/{}", r.kind, r.dataset, r.split, r.image, r.problem);
 }
@@ -79,7 +73,8 @@ Estimate estimate_mean(const std::vector<double>& values, std::uint64_t seed, in
   return e;
 }
 
-std::vector<SummaryRow> summarize(const std::vector<Record>& records, FailurePenalty penalty) {
+std::vector<SummaryRow> summarize(const std::vector<Record>& unordered, FailurePenalty penalty, std::uint64_t seed) {
+  const std::vector<Record> records = sorted_by_key(unordered);  // the tables must not depend on record order
   // The penalty for a failure depends on the other planners' results on the same problem.
   std::map<std::string, double> worst_success;
   for (const Record& r : records) {
@@ -119,12 +114,14 @@ std::vector<SummaryRow> summarize(const std::vector<Record>& records, FailurePen
   }
   std::vector<SummaryRow> rows;
   for (auto& [key, a] : groups) {
-    const std::uint64_t seed = fnv1a(std::get<0>(key) + std::get<1>(key) + std::get<2>(key));
-    a.row.normalized_length = estimate_mean(a.length, seed);
-    a.row.path_accuracy = estimate_mean(a.accuracy, seed + 1);
-    a.row.expanded = estimate_mean(a.expanded, seed + 2);
-    a.row.seconds = estimate_mean(a.seconds, seed + 3);
-    a.row.replans = estimate_mean(a.replans, seed + 4);
+    const auto cell = [&](std::string_view metric) {
+      return cell_seed(seed, std::get<0>(key), std::get<1>(key), std::get<2>(key), metric);
+    };
+    a.row.normalized_length = estimate_mean(a.length, cell("normalized_length"));
+    a.row.path_accuracy = estimate_mean(a.accuracy, cell("path_accuracy"));
+    a.row.expanded = estimate_mean(a.expanded, cell("expanded"));
+    a.row.seconds = estimate_mean(a.seconds, cell("seconds"));
+    a.row.replans = estimate_mean(a.replans, cell("replans"));
     a.row.success_rate = a.row.problems ? 100.0 * static_cast<double>(a.row.successes) / static_cast<double>(a.row.problems) : 0.0;
     rows.push_back(a.row);
   }
@@ -212,14 +209,21 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
   std::filesystem::rename(tmp, path);
 }
 
-std::string write_tables(const std::filesystem::path& dir, const std::vector<Record>& records, FailurePenalty penalty) {
-  const auto rows = summarize(records, penalty);
+std::string write_tables(const std::filesystem::path& dir, const std::vector<Record>& records, FailurePenalty penalty,
+                         std::uint64_t seed, std::size_t missing_cases) {
+  const auto rows = summarize(records, penalty, seed);
+  const std::string partial =
+      missing_cases == 0 ? ""
+                         : fmt::format("PARTIAL: {} case(s) of the experiment are missing (merged with --allow-missing); "
+                                       "the values below are over the cases present only.",
+                                       missing_cases);
   std::string all;
   for (const std::string kind : {"static", "dynamic"}) {
     if (std::none_of(rows.begin(), rows.end(), [&](const SummaryRow& r) { return r.kind == kind; })) continue;
-    const std::string md = table_markdown(rows, kind, penalty);
+    const std::string md = (partial.empty() ? "" : "> **" + partial + "**\n\n") + table_markdown(rows, kind, penalty);
     write_file_atomic(dir / fmt::format("table_{}.md", kind), md);
-    write_file_atomic(dir / fmt::format("table_{}.tex", kind), table_latex(rows, kind));
+    write_file_atomic(dir / fmt::format("table_{}.tex", kind),
+                      (partial.empty() ? "" : "% " + partial + "\n") + table_latex(rows, kind));
     write_file_atomic(dir / fmt::format("table_{}.csv", kind), table_csv(rows, kind));
     all += md + "\n";
   }

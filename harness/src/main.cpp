@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   urabench::harness::add_problems_command(app, exit_code);
   urabench::harness::add_figures_command(app, exit_code);
   urabench::harness::add_compare_command(app, exit_code);
+  urabench::harness::add_merge_command(app, exit_code);
 #ifdef URABENCH_HAVE_TORCH
   urabench::segmentation::register_model_probability_source();
   urabench::harness::add_segment_command(app, exit_code);

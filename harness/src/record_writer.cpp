@@ -87,10 +87,13 @@ std::vector<analysis::Record> RecordWriter::finalize() {
   jsonl_.close();
   csv_.close();
   if (paths_.is_open()) paths_.close();
-  auto records = analysis::read_records_jsonl((dir_ / "records.jsonl").string());
-  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.key() < b.key(); });
-  analysis::write_file_atomic(dir_ / "records.jsonl", jsonl_text(records));
-  analysis::write_file_atomic(dir_ / "records.csv", csv_text(records));
+  return write_sorted_records(dir_, analysis::read_records_jsonl((dir_ / "records.jsonl").string()));
+}
+
+std::vector<analysis::Record> write_sorted_records(const fs::path& dir, std::vector<analysis::Record> records) {
+  records = analysis::sorted_by_key(std::move(records));
+  analysis::write_file_atomic(dir / "records.jsonl", jsonl_text(records));
+  analysis::write_file_atomic(dir / "records.csv", csv_text(records));
   return records;
 }
 

@@ -164,6 +164,11 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
     }
   }
 
+  if (options.list_only) {
+    for (const Case& c : cases) summary.case_keys.push_back(c.key);
+    return summary;
+  }
+
   // Fail before writing anything when the largest grid cannot fit (instead of being killed later).
   const auto largest = std::max_element(images.begin(), images.end(), [](const ImageWork& a, const ImageWork& b) {
     const auto cells = [](const ImageWork& w) {
@@ -252,7 +257,7 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
   const auto records = writer.finalize();
   for (const auto& r : records) summary.errors += r.error.empty() ? 0 : 1;
   summary.tables_markdown =
-      analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty));
+      analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty), e.seed);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   manifest["status"] = summary.not_run > 0 ? "incomplete (time budget spent)" : "complete";
   manifest["cases"] = {{"in_shard", summary.cases}, {"ran", summary.ran},         {"resumed", summary.resumed},

@@ -20,3 +20,9 @@ urabench_test(test_experiments
   SOURCES experiments_test.cpp
   DEPS urabench::harness)
 target_compile_definitions(test_experiments PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+urabench_test(test_merge
+  SOURCES merge_test.cpp
+  DEPS urabench::analysis)
+add_dependencies(test_merge urabench)
+target_compile_definitions(test_merge PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")

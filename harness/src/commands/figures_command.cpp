@@ -119,7 +119,7 @@ RunFiles read_run(const fs::path& dir) {
   if (!r.manifest.contains("experiment") || !r.manifest.at("experiment").is_object()) {
     throw InputError(fmt::format("{}: manifest has no 'experiment'", (dir / "manifest.json").string()));
   }
-  r.records = analysis::read_records_jsonl((dir / "records.jsonl").string());
+  r.records = analysis::sorted_by_key(analysis::read_records_jsonl((dir / "records.jsonl").string()));
   r.has_paths = fs::exists(dir / "paths.jsonl");
   if (r.has_paths) r.paths = read_paths(dir / "paths.jsonl");
   return r;
@@ -542,7 +542,7 @@ FiguresSummary write_figures(const FiguresOptions& o) {
   write_scaling_plots(c);
 
   const auto penalty = analysis::parse_failure_penalty(e.value("failure_penalty", std::string("2max")));
-  fig::RunReportInput report{c.run.manifest, analysis::summarize(c.run.records, penalty), penalty, {}, c.figures, c.notes};
+  fig::RunReportInput report{c.run.manifest, analysis::summarize(c.run.records, penalty, analysis::table_seed_from_manifest(c.run.manifest)), penalty, {}, c.figures, c.notes};
   for (const char* f : {"table_static.md", "table_static.csv", "table_static.tex", "table_dynamic.md",
                         "table_dynamic.csv", "table_dynamic.tex", "records.csv", "records.jsonl"}) {
     if (fs::exists(o.dir / f)) report.table_files.push_back(f);

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "urabench/analysis/record.hpp"
 #include "urabench/analysis/tables.hpp"
@@ -58,6 +60,34 @@ void run(const RunCli& o, int& exit_code) {
   if (o.figures) write_run_figures(o.out, o.data);
 }
 
+// What the tables of a run directory need besides its records, from its manifest.json: the experiment
+// seed (bootstrap streams) and, for a partial merge, how many cases are missing. Without a manifest
+// (records put together by hand) the default seed is used, and said.
+struct TableInputs {
+  std::uint64_t seed = analysis::kDefaultTableSeed;
+  std::size_t missing_cases = 0;
+};
+TableInputs table_inputs(const std::filesystem::path& dir) {
+  const auto file = dir / "manifest.json";
+  TableInputs in;
+  if (!std::filesystem::exists(file)) {
+    fmt::print(stderr, "tables: no {}; bootstrap intervals use the default seed {}\n", file.string(), in.seed);
+    return in;
+  }
+  std::ifstream stream(file);
+  const auto manifest = nlohmann::json::parse(stream, nullptr, false);
+  if (manifest.is_discarded()) throw core::InputError(fmt::format("{}: not valid JSON", file.string()));
+  try {
+    in.seed = analysis::table_seed_from_manifest(manifest);
+  } catch (const core::InputError& e) {
+    throw core::InputError(fmt::format("{}: {}", file.string(), e.what()));
+  }
+  if (manifest.contains("merge") && manifest["merge"].contains("missing") && manifest["merge"]["missing"].is_array()) {
+    in.missing_cases = manifest["merge"]["missing"].size();
+  }
+  return in;
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app, int& exit_code) {
@@ -83,8 +113,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   tables->add_option("dir", *dir, "run directory with records.jsonl")->required();
   tables->add_option("--failure-penalty", *penalty, "2max (authors' code), max (paper text) or exclude")->default_val("2max");
   tables->callback([dir, penalty] {
-    const auto records = analysis::read_records_jsonl((std::filesystem::path(*dir) / "records.jsonl").string());
-    std::cout << analysis::write_tables(*dir, records, analysis::parse_failure_penalty(*penalty));
+    const std::filesystem::path d = *dir;
+    const auto records = analysis::read_records_jsonl((d / "records.jsonl").string());
+    const TableInputs in = table_inputs(d);
+    std::cout << analysis::write_tables(d, records, analysis::parse_failure_penalty(*penalty), in.seed, in.missing_cases);
   });
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "urabench/analysis/record.hpp"
+#include "urabench/analysis/table_order.hpp"
 
 namespace urabench::analysis {
 
@@ -32,8 +33,12 @@ struct SummaryRow {
   double success_rate = 0.0;  // percent
 };
 
-// One row per (kind, dataset, planner), sorted; error records are counted, not averaged.
-std::vector<SummaryRow> summarize(const std::vector<Record>& records, FailurePenalty penalty);
+// One row per (kind, dataset, planner), sorted; error records are counted, not averaged. The result
+// depends on the set of records, not their order (table_order.hpp): they are sorted by key first, and
+// each interval's bootstrap is seeded by cell_seed(seed, kind, dataset, planner, metric), where seed
+// is the experiment's.
+std::vector<SummaryRow> summarize(const std::vector<Record>& records, FailurePenalty penalty,
+                                  std::uint64_t seed = kDefaultTableSeed);
 
 // The published values of the paper for a dataset/planner, when there are any.
 struct PaperValues {
@@ -48,8 +53,10 @@ std::string table_latex(const std::vector<SummaryRow>& rows, const std::string& 
 std::string table_csv(const std::vector<SummaryRow>& rows, const std::string& kind);
 
 // Writes table_static.{md,tex,csv} and table_dynamic.{md,tex,csv} (for the kinds present) into dir,
-// each through a temporary file and a rename. Returns the Markdown of every table written.
-std::string write_tables(const std::filesystem::path& dir, const std::vector<Record>& records, FailurePenalty penalty);
+// each through a temporary file and a rename. Returns the Markdown of every table written. `seed` is
+// the experiment's (see summarize); missing_cases > 0 (a partial merge) is stated above each table.
+std::string write_tables(const std::filesystem::path& dir, const std::vector<Record>& records, FailurePenalty penalty,
+                         std::uint64_t seed = kDefaultTableSeed, std::size_t missing_cases = 0);
 
 // Writes text to path atomically (temporary file in the same folder, then rename).
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);

@@ -34,4 +34,8 @@ class RecordWriter {
   std::set<std::string> done_;
 };
 
+// Writes records.jsonl and records.csv in dir, sorted by key, each atomically (what finalize() leaves).
+// Returns the records in that order.
+std::vector<analysis::Record> write_sorted_records(const std::filesystem::path& dir, std::vector<analysis::Record> records);
+
 }  // namespace urabench::harness

@@ -21,6 +21,8 @@ struct RunOptions {
   bool progress = true;
   std::optional<std::filesystem::path> data_root;  // overrides the experiment's and $URABENCH_DATA
   double time_budget_seconds = 0.0;  // > 0: no new case starts once this much wall time is spent
+  // Only enumerate: fill RunSummary::case_keys and return; nothing is run or written.
+  bool list_only = false;
 };
 
 struct RunSummary {
@@ -33,6 +35,9 @@ struct RunSummary {
   std::vector<std::string> skipped;  // datasets not present, with the reason
   std::string tables_markdown;
   double seconds = 0.0;
+  // With list_only: the key of every case of the experiment (all shards) in the runner's fixed order;
+  // case i belongs to shard i % shard_count.
+  std::vector<std::string> case_keys;
 };
 
 // "i/N" -> (i, N); throws core::InputError.
