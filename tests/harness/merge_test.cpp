@@ -92,7 +92,7 @@ class Merge : public ::testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(root());
     run(root() / "single", "");
-    for (int i = 0; i < 3; ++i) run(root() / ("s" + std::to_string(i)), "--shard " + std::to_string(i) + "/3");
+    for (int i = 0; i < 3; ++i) run(root() / shard(i), shard_option(i));
   }
   static void TearDownTestSuite() { fs::remove_all(root()); }
 
@@ -102,7 +102,9 @@ class Merge : public ::testing::Test {
     fs::create_directories(dir_);
     for (int i = 0; i < 3; ++i) fs::copy(root() / shard(i), dir_ / shard(i));
   }
-  static std::string shard(int i) { return "s" + std::to_string(i); }
+  // Appended, not prepended: GCC 12's -Wrestrict misfires on "literal" + std::string&& (PR105329).
+  static std::string shard(int i) { return std::string("s").append(std::to_string(i)); }
+  static std::string shard_option(int i) { return std::string("--shard ").append(std::to_string(i)).append("/3"); }
   fs::path part(int i) const { return dir_ / shard(i); }
   urabench::testing::CommandRun merge(const std::string& parts, const std::string& extra = "") const {
     return run_urabench("merge " + parts + " --out " + (dir_ / "merged").string() + " " + extra);
