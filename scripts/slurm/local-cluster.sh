@@ -11,6 +11,7 @@ done
 [ "$(id -u)" -eq 0 ] || skip "needs root to run slurmd"
 
 tmp=$(mktemp -d /tmp/urabench-slurm.XXXXXX)
+chmod 0755 "$tmp"  # munge clients must reach the socket below it; the key has its own 0700 folder
 pids=()
 cleanup() {
   local status=$?

@@ -87,7 +87,7 @@ fi
 echo "slurm test: task $victim cancelled after $done_before of $expected cases"
 read -r array merge < <(URABENCH_BIN="$bin" "$here/submit.sh" "$config" "$tmp/cancel" "$tasks" "$victim")
 wait_for "merge job $merge" job_gone "$merge" || fail "resubmitted task / merge $merge not done within ${wait_limit} s"
-grep -q "\"resumed\": $done_before," "$tmp/cancel/shards/$victim/manifest.json" ||
+grep -Eq "\"resumed\": $done_before([^0-9]|\$)" "$tmp/cancel/shards/$victim/manifest.json" ||
   fail "the resubmitted task $victim did not resume its $done_before finished case(s) (see its manifest.json)"
 same_as_single "$tmp/cancel/merged"
 echo "slurm test: cancelled and resubmitted task resumed; merge equals a single-process run"
