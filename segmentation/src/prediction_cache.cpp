@@ -4,7 +4,10 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <atomic>
 #include <fstream>
+
+#include <unistd.h>
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/map_io.hpp"
@@ -58,8 +61,14 @@ std::optional<core::ProbabilityGrid> PredictionCache::find(const std::string& ke
 
 void PredictionCache::store(const std::string& key, const core::ProbabilityGrid& probability) const {
   std::filesystem::create_directories(dir_);
-  // Write then rename, so an interrupted run never leaves a half-written entry behind.
-  const auto tmp = dir_ / (key + ".npy.tmp");
+  // Write then rename, so an interrupted run never leaves a half-written entry behind. The temporary
+  // name is the writer's own (host, pid, a per-process serial): array tasks sharing a cache folder on
+  // a cluster file system, or two threads, may store the same key at once, and each rename then
+  // installs a complete file.
+  static std::atomic<unsigned> serial{0};
+  std::array<char, 256> host{};
+  ::gethostname(host.data(), host.size() - 1);
+  const auto tmp = dir_ / fmt::format("{}.npy.tmp.{}.{}.{}", key, host.data(), ::getpid(), serial.fetch_add(1));
   core::write_npy(tmp, probability);
   std::filesystem::rename(tmp, dir_ / (key + ".npy"));
 }
