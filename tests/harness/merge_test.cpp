@@ -147,6 +147,19 @@ TEST_F(Merge, TablesOfRecordsConcatenatedByHandInAnyOrderEqualTheRunsOwn) {
   for (const char* t : kTables) EXPECT_EQ(without_times(hand / t), without_times(root() / "single" / t)) << t;
 }
 
+TEST_F(Merge, AResumedRunGivesTheSameTables) {
+  // A run interrupted after half its cases (its first records kept, in reverse order), then resumed.
+  const fs::path resumed = dir_ / "resumed";
+  fs::create_directories(resumed);
+  const auto lines = split(slurp(root() / "single" / "records.jsonl"), '\n');
+  std::string half;
+  for (std::size_t i = lines.size() / 2; i-- > 0;) half += lines[i] + "\n";
+  spit(resumed / "records.jsonl", half);
+  run(resumed, "--resume");
+  EXPECT_EQ(untimed(resumed), untimed(root() / "single"));
+  for (const char* t : kTables) EXPECT_EQ(without_times(resumed / t), without_times(root() / "single" / t)) << t;
+}
+
 TEST_F(Merge, RefusesADifferentSeed) {
   auto m = manifest(part(1));
   m["experiment"]["seed"] = 8;
