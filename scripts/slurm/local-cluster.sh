@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by test-local-cluster.sh and measure-local.sh: a one-node Slurm cluster on localhost,
 # all of its state (munge key and socket, slurm.conf, spool, logs) in a fresh temporary folder $tmp,
 # on random ports. The caller defines skip MESSAGE and fail MESSAGE and may set wait_limit (seconds).
@@ -30,12 +31,15 @@ cleanup() {
 }
 trap cleanup EXIT
 
-# Bounded wait: until CONDITION (a command) succeeds, at most wait_limit seconds.
+# wait_for WHAT COMMAND...: runs COMMAND until it succeeds, at most wait_limit seconds (then says WHAT).
 wait_for() {
   local what=$1; shift
   local deadline=$((SECONDS + wait_limit))
   until "$@"; do
-    [ $SECONDS -lt $deadline ] || return 1
+    if [ $SECONDS -ge $deadline ]; then
+      echo "timed out after ${wait_limit} s waiting for: $what" >&2
+      return 1
+    fi
     sleep 0.2
   done
 }

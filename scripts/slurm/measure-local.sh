@@ -31,7 +31,7 @@ echo "single process, $cpus thread(s): $(elapsed "$start") s"
 for n in "${counts[@]}"; do
   per=$((cpus / n)); [ "$per" -ge 1 ] || per=1
   start=$(date +%s.%N)
-  read -r array merge < <(URABENCH_BIN="$bin" URABENCH_CPUS="$per" "$here/submit.sh" "$config" "$tmp/a$n" "$n" 2> /dev/null)
+  read -r _ merge < <(URABENCH_BIN="$bin" URABENCH_CPUS="$per" "$here/submit.sh" "$config" "$tmp/a$n" "$n" 2> /dev/null)
   wait_for "merge $merge" job_gone "$merge" || fail "array of $n not done within $wait_limit s"
   wall=$(elapsed "$start")
   [ -f "$tmp/a$n/merged/records.jsonl" ] || fail "array of $n: no merged records (see $tmp/a$n/logs)"

@@ -65,7 +65,8 @@ lines() { if [ -f "$1" ]; then wc -l < "$1"; else echo 0; fi; }
 read -r array merge < <(URABENCH_BIN="$bin" "$here/submit.sh" "$config" "$tmp/run" "$tasks")
 wait_for "merge job $merge" job_gone "$merge" || fail "array $array / merge $merge not done within ${wait_limit} s"
 same_as_single "$tmp/run/merged"
-[ "$(ls "$tmp/run/logs"/shard-*.log | wc -l)" -eq "$tasks" ] || fail "expected one log per task in $tmp/run/logs"
+logs=("$tmp/run/logs"/shard-*.log)
+[ "${#logs[@]}" -eq "$tasks" ] || fail "expected one log per task in $tmp/run/logs, found ${#logs[@]}"
 echo "slurm test: 4-task array + merge equal a single-process run"
 
 # --- 2. one task cancelled mid-run, then resubmitted ---
