@@ -257,6 +257,30 @@ TEST_F(Merge, RefusesAPartialMergeAndListsTheMissingCasesWithTheirShard) {
   EXPECT_NE(slurp(merged / "table_dynamic.md").find("PARTIAL: 10 case(s)"), std::string::npos);
 }
 
+TEST_F(Merge, RefusesToEnumerateWithoutTheDataTheShardsRan) {
+  const fs::path data = fs::path(URABENCH_SHARED_DIR) / "datasets";
+  if (!fs::exists(data / "mrd")) GTEST_SKIP() << "no MRD samples under " << data;
+  // quick.toml plus one optional MRD image: skipped, not an error, where the data is absent.
+  const fs::path config = dir_ / "with-mrd.toml";
+  spit(config, slurp(kSource / "experiments/quick.toml") +
+                   "\n[[datasets]]\nname = \"mrd\"\nsplit = \"test\"\nproblems = \"" +
+                   (kSource / "datasets/problems/mrd-test-authors.csv").string() +
+                   "\"\nmax_images = 1\nmax_problems_per_image = 1\n");
+  for (const char* shard : {"0/2", "1/2"}) {
+    const auto r = run_urabench("run --quiet --config " + config.string() + " --data " + data.string() + " --out " +
+                                (dir_ / (std::string("m") + shard[0])).string() + " --shard " + shard);
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  fs::create_directories(dir_ / "no-data");
+  const std::string parts = (dir_ / "m0").string() + " " + (dir_ / "m1").string();
+  const auto r = merge(parts, "--data " + (dir_ / "no-data").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("but the experiment enumerated here gives that shard"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("pass --data DIR"), std::string::npos) << r.out;
+  const auto ok = merge(parts, "--data " + data.string());
+  EXPECT_EQ(ok.status, 0) << ok.out;
+}
+
 TEST_F(Merge, RefusesDirectoriesThatAreNotRuns) {
   fs::create_directories(dir_ / "empty");
   auto r = merge((dir_ / "empty").string());
