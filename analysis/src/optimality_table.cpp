@@ -1,5 +1,7 @@
 #include "urabench/analysis/optimality_table.hpp"
 
+#include "urabench/analysis/table_order.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,7 +11,8 @@
 
 namespace urabench::analysis {
 
-std::vector<OptimalityRow> summarize_optimality(const std::vector<Record>& records) {
+std::vector<OptimalityRow> summarize_optimality(const std::vector<Record>& unordered) {
+  const std::vector<Record> records = sorted_by_key(unordered);  // sums in one order, whatever the scheduling
   struct Acc {
     OptimalityRow row;
     double suboptimality_sum = 0.0, expanded_sum = 0.0;

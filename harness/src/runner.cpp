@@ -199,6 +199,11 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
     }
   }
 
+  if (options.list_only) {
+    for (const Case& c : cases) summary.case_keys.push_back(c.key);
+    return summary;
+  }
+
   // Fail before writing anything when the largest grid cannot fit (instead of being killed later).
   const auto largest = std::max_element(images.begin(), images.end(), [](const ImageWork& a, const ImageWork& b) {
     const auto cells = [](const ImageWork& w) {
@@ -292,7 +297,7 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
     if (!r.optimality_failure.empty()) summary.optimality_failures.push_back(r.key() + ": " + r.optimality_failure);
   }
   summary.tables_markdown =
-      analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty));
+      analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty), e.seed);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   manifest["status"] = summary.not_run > 0 ? "incomplete (time budget spent)" : "complete";
   manifest["cases"] = {{"in_shard", summary.cases}, {"ran", summary.ran},         {"resumed", summary.resumed},
