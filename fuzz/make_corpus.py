@@ -92,3 +92,11 @@ put("map_loader", "grey_alpha.png", b"\x00" + png(2, 1, 8, 4, [bytes([10, 255, 2
 put("map_loader", "f4.npy", b"\x01" + npy("<f4", (2, 2), f4))
 put("map_loader", "grey8.tif", b"\x02" + tiff_gray8(2, 2, bytes([0, 255, 128, 7])))
 put("map_loader", "bmp24.bmp", b"\x04" + bmp_gray(3, 2))
+
+# MovingAI maps and scenarios (the scenario target checks against a fixed 4x3 map named small.map)
+put("movingai_map", "every_terrain.map", b"type octile\nheight 3\nwidth 4\nmap\n.G@S\nOTW.\n....\n")
+put("movingai_map", "crlf.map", b"type octile\r\nheight 2\r\nwidth 2\r\nmap\r\n..\r\n.@\r\n")
+put("movingai_map", "reordered.map", b"width 3\ntype octile\nheight 1\nmap\n...\n\n")
+put("movingai_scen", "two.scen",
+    b"version 1\n0\tmaps/x/small.map\t4\t3\t0\t0\t3\t2\t3.82842712\n1\tsmall.map\t4\t3\t3\t2\t0\t2\t3\n")
+put("movingai_scen", "spaces.scen", b"version 1.0\n0 small.map 4 3 0 2 3 2 3.00000\n\n")

@@ -98,8 +98,10 @@ for m in maps:
         print(f"{m}: warthog solved {len(w_rows)} scenarios, urabench {len(u_rows)}")
         bad += 1
         continue
+    # Warthog prints costs with 6 significant digits: equal within 1e-5 relative. A real difference
+    # is at least sqrt(2) - 1 = 0.41, i.e. 4e-4 relative on the longest published paths.
     diff = sum(1 for w, u in zip(w_rows, u_rows)
-               if u["cost"] is None or abs(float(w[9]) - u["cost"]) > 1e-6 * max(1.0, u["cost"]))
+               if u["cost"] is None or abs(float(w[9]) - u["cost"]) > 1e-5 * max(1.0, u["cost"]))
     bad += diff
     we = sum(int(x[2]) for x in w_rows)
     ue = sum(x["expanded"] for x in u_rows)
