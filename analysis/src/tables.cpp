@@ -114,7 +114,10 @@ std::vector<SummaryRow> summarize(const std::vector<Record>& unordered, FailureP
     a.accuracy.push_back(0.0);  // a failure has no feasible path
   }
   std::vector<SummaryRow> rows;
-  for (auto& [key, a] : groups) {
+  for (auto& group : groups) {
+    // Not a structured binding: a lambda may not capture one before C++20's P1091 (clang 14).
+    const auto& key = group.first;
+    Acc& a = group.second;
     const auto cell = [&](std::string_view metric) {
       return cell_seed(seed, std::get<0>(key), std::get<1>(key), std::get<2>(key), metric);
     };
