@@ -19,6 +19,7 @@ option(URABENCH_SANITIZE "Build with address and undefined-behaviour sanitizers"
 option(URABENCH_FUZZ "Build the libFuzzer targets under fuzz/ (clang; the `fuzz` preset)" OFF)
 
 include(cmake/Warnings.cmake)
+include(cmake/Modules.cmake)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 REQUIRED NO_MODULE)

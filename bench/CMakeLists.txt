@@ -6,3 +6,5 @@ target_link_libraries(urabench_bench PRIVATE urabench::planners urabench::replan
                       urabench::warnings)
 # The planner benchmarks read the committed problem files under datasets/problems/.
 target_compile_definitions(urabench_bench PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# ompl-rrtstar and image reads go through modules (cmake/Modules.cmake).
+add_dependencies(urabench_bench urabench_modules)

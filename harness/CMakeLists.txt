@@ -7,12 +7,18 @@ urabench_library(harness
           src/commands/compare_command.cpp
           src/commands/merge_command.cpp
   DEPS urabench::core urabench::planners urabench::replanning urabench::analysis urabench::datasets CLI11::CLI11 nlohmann_json::nlohmann_json
-       fmt::fmt TBB::tbb opencv_imgcodecs tomlplusplus::tomlplusplus)
+       fmt::fmt TBB::tbb tomlplusplus::tomlplusplus)
 target_compile_definitions(urabench_harness PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(urabench src/main.cpp)
 target_link_libraries(urabench PRIVATE urabench::harness urabench::warnings)
+target_include_directories(urabench PRIVATE src)
+# The modules it may load (cmake/Modules.cmake) are built with it, beside it; none is linked.
+add_dependencies(urabench urabench_modules)
 if(TARGET urabench_segmentation)
-  target_sources(urabench_harness PRIVATE src/commands/segment_command.cpp)
-  target_link_libraries(urabench_harness PUBLIC urabench::segmentation)
-  target_compile_definitions(urabench_harness PUBLIC URABENCH_HAVE_TORCH)
+  # LibTorch: `segment` and the `model` source, in a module loaded on demand (src/modules/torch_module.hpp).
+  urabench_module(urabench_torch_module
+    SOURCES src/modules/torch_module.cpp src/commands/segment_command.cpp
+    DEPS urabench::segmentation urabench::datasets urabench::core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+  target_include_directories(urabench_torch_module PRIVATE include)
+  target_compile_definitions(urabench PRIVATE URABENCH_HAVE_TORCH)
 endif()

@@ -6,7 +6,10 @@ function(urabench_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${URABENCH_TESTS_DIR})
-  target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock ${ARG_DEPS} urabench::warnings)
+  # opencv_imgcodecs: tests write and read their fixtures with OpenCV directly (the libraries load it
+  # through the image-codec module); urabench_modules: the modules the code under test may load.
+  target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock ${ARG_DEPS} opencv_imgcodecs urabench::warnings)
+  add_dependencies(${name} urabench_modules)
   target_compile_definitions(${name} PRIVATE
     URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     URABENCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_codecs.hpp"
 #include "urabench/core/npy.hpp"
 
 namespace urabench::core {
@@ -34,7 +34,7 @@ cv::Mat read_image(const std::filesystem::path& path) {
   require_image_signature(path);
   cv::Mat m;
   try {
-    m = cv::imread(path.string(), cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
+    m = core::imread(path, cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
   } catch (const cv::Exception& e) {
     if (e.err.find("CV_IO_MAX_IMAGE_PIXELS") != std::string::npos) {
       throw InputError(fmt::format("{}: image too large: its header declares more pixels than OpenCV's limit of {} "
@@ -228,12 +228,12 @@ void require_same_aspect(int width_a, int height_a, int width_b, int height_b, c
 void write_probability_png16(const std::filesystem::path& path, const ProbabilityGrid& grid) {
   cv::Mat m;
   to_mat(grid).convertTo(m, CV_16U, 65535.0);
-  if (!cv::imwrite(path.string(), m)) throw InputError(fmt::format("{}: cannot write PNG", path.string()));
+  if (!core::imwrite(path, m)) throw InputError(fmt::format("{}: cannot write PNG", path.string()));
 }
 
 void write_mask_png(const std::filesystem::path& path, const BinaryGrid& mask) {
   cv::Mat m = to_mat(mask) * 255;
-  if (!cv::imwrite(path.string(), m)) throw InputError(fmt::format("{}: cannot write PNG", path.string()));
+  if (!core::imwrite(path, m)) throw InputError(fmt::format("{}: cannot write PNG", path.string()));
 }
 
 }  // namespace urabench::core

@@ -6,9 +6,9 @@
 #include <array>
 #include <cmath>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_codecs.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/datasets/synthetic.hpp"
 
@@ -71,7 +71,7 @@ std::pair<int, int> image_dimensions(const fs::path& path) {
   in.seekg(0);
   if (auto d = jpeg_dimensions(in); d && d->first > 0 && d->second > 0) return *d;
   core::require_image_signature(path);
-  const cv::Mat m = cv::imread(path.string(), cv::IMREAD_UNCHANGED);  // TIFF and the rest: decode
+  const cv::Mat m = core::imread(path, cv::IMREAD_UNCHANGED);  // TIFF and the rest: decode
   if (m.empty()) throw core::InputError(fmt::format("{}: cannot decode image", path.string()));
   return {m.cols, m.rows};
 }
@@ -83,7 +83,7 @@ cv::Mat load_image(const ImageRecord& record) {
   const fs::path& path = require_image(record);
   if (!fs::exists(path)) throw core::InputError(fmt::format("{}: no such file", path.string()));
   core::require_image_signature(path);
-  cv::Mat m = cv::imread(path.string(), cv::IMREAD_COLOR);
+  cv::Mat m = core::imread(path, cv::IMREAD_COLOR);
   if (m.empty()) throw core::InputError(fmt::format("{}: cannot decode image", path.string()));
   return m;
 }

@@ -9,11 +9,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "random.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_codecs.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/datasets/components.hpp"
 
@@ -322,7 +322,7 @@ void write_synthetic_dataset(const std::filesystem::path& dir, int count, int wi
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
     const SyntheticScene scene = generate_scene(seed, width, height);
     const auto image = dir / "images" / (synthetic_stem(seed) + ".png");
-    if (!cv::imwrite(image.string(), scene.rgb)) throw core::InputError(fmt::format("{}: cannot write PNG", image.string()));
+    if (!core::imwrite(image, scene.rgb)) throw core::InputError(fmt::format("{}: cannot write PNG", image.string()));
     core::write_mask_png(dir / "masks" / (synthetic_stem(seed) + ".png"), scene.mask);
   }
 }

@@ -9,7 +9,8 @@
 #include "urabench/planners/rrtstar.hpp"
 #include "urabench/planners/urastar.hpp"
 #ifdef URABENCH_HAVE_OMPL
-#include "urabench/planners/ompl_rrtstar.hpp"
+#include "ompl_module.hpp"
+#include "urabench/core/module.hpp"
 #endif
 
 namespace urabench::planners {
@@ -44,9 +45,12 @@ const std::vector<Entry>& entries() {
       {"rrtstar", "RRT* on the map thresholded at 0.5 (step 5, radius 50, 10000 iterations)",
        [](const nlohmann::json& o) { return std::make_unique<RrtStar>("rrtstar", RrtStarParams{}.with(o, "rrtstar")); }},
 #ifdef URABENCH_HAVE_OMPL
+      // In its own module, so that only processes that plan with it load libompl (ompl_module.hpp).
       {"ompl-rrtstar", "OMPL's RRTstar on the map thresholded at 0.5 (baseline for rrtstar)",
        [](const nlohmann::json& o) {
-         return std::make_unique<OmplRrtStar>("ompl-rrtstar", OmplRrtStarParams{}.with(o, "ompl-rrtstar"));
+         static auto* const make = core::module_function<ompl_module::MakePlanner>(ompl_module::kName,
+                                                                                  ompl_module::kMakePlanner);
+         return std::unique_ptr<StaticPlanner>(make(o));
        }},
 #endif
   };

@@ -91,9 +91,8 @@ class ModelSource final : public datasets::ProbabilitySource {
 
 }  // namespace
 
-void register_model_probability_source() {
-  datasets::register_probability_source(
-      "model", [](const nlohmann::json& config) { return std::make_unique<ModelSource>(config); });
+std::unique_ptr<datasets::ProbabilitySource> make_model_probability_source(const nlohmann::json& config) {
+  return std::make_unique<ModelSource>(config);
 }
 
 }  // namespace urabench::segmentation

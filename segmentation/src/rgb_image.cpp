@@ -3,10 +3,10 @@
 
 #include <fmt/format.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_codecs.hpp"
 #include "urabench/core/map_io.hpp"
 
 namespace urabench::segmentation {
@@ -14,7 +14,7 @@ namespace urabench::segmentation {
 cv::Mat load_rgb_image(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw core::InputError(fmt::format("{}: no such image file", path.string()));
   core::require_image_signature(path);
-  const cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat raw = core::imread(path, cv::IMREAD_UNCHANGED);
   if (raw.empty()) throw core::InputError(fmt::format("{}: cannot decode image", path.string()));
   if (raw.channels() != 3 && raw.channels() != 4) {
     throw core::InputError(fmt::format("{}: expected an RGB aerial image, got {} channel(s) (grayscale?)",

@@ -26,3 +26,18 @@ urabench_test(test_merge
   DEPS urabench::analysis)
 add_dependencies(test_merge urabench)
 target_compile_definitions(test_merge PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
+
+# The executable links neither LibTorch nor OMPL (nor OpenCV's imgcodecs); what needs them works
+# through the modules, and a missing module is a clear error (cmake/Modules.cmake).
+urabench_test(test_startup
+  SOURCES startup_test.cpp
+  DEPS urabench::core nlohmann_json::nlohmann_json)
+add_dependencies(test_startup urabench)
+target_compile_definitions(test_startup PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>"
+  URABENCH_IMGCODECS_MODULE="$<TARGET_FILE:urabench_imgcodecs_module>")
+foreach(module torch ompl)
+  if(TARGET urabench_${module}_module)
+    string(TOUPPER ${module} upper)
+    target_compile_definitions(test_startup PRIVATE URABENCH_${upper}_MODULE="$<TARGET_FILE:urabench_${module}_module>")
+  endif()
+endforeach()

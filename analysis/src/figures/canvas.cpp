@@ -3,12 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "urabench/analysis/figures/panels.hpp"
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_codecs.hpp"
 
 namespace urabench::analysis::figures {
 namespace {
@@ -152,7 +152,7 @@ std::vector<std::filesystem::path> write_plot(const std::filesystem::path& stem,
   svg_path += ".svg";
   png_path += ".png";
   write_file_atomic(svg_path, svg.document());
-  if (!cv::imwrite(png_path.string(), raster.image())) {
+  if (!core::imwrite(png_path, raster.image())) {
     throw core::InputError(fmt::format("{}: cannot write PNG", png_path.string()));
   }
   return {svg_path, png_path};

@@ -10,7 +10,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <set>
 
@@ -23,6 +22,7 @@
 #include "urabench/analysis/record.hpp"
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_codecs.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/datasets/dataset.hpp"
 #include "urabench/datasets/probability_source.hpp"
@@ -230,7 +230,7 @@ core::BinaryGrid revealed_cells(const Context& c, const std::vector<Cell>& trave
 
 void write_png(const fs::path& file, const cv::Mat& image) {
   fs::create_directories(file.parent_path());
-  if (!cv::imwrite(file.string(), image)) throw InputError(fmt::format("{}: cannot write PNG", file.string()));
+  if (!core::imwrite(file, image)) throw InputError(fmt::format("{}: cannot write PNG", file.string()));
 }
 
 std::string relative(const Context& c, const fs::path& p) { return fs::relative(p, c.options.dir).generic_string(); }

@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/analysis/overlay.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_codecs.hpp"
 #include "urabench/harness/cli_parse.hpp"
 #include "urabench/harness/commands.hpp"
 #include "urabench/harness/movingai_cases.hpp"
@@ -102,7 +102,7 @@ void run_plan(const PlanOptions& o, int& exit_code) {
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     const auto file = std::filesystem::path(o.out) / fmt::format("{}_overlay.png", planner->name());
-    if (!cv::imwrite(file.string(), analysis::draw_path_overlay(maps.probability, r.path, start, goal))) {
+    if (!core::imwrite(file, analysis::draw_path_overlay(maps.probability, r.path, start, goal))) {
       throw core::InputError(fmt::format("{}: cannot write overlay", file.string()));
     }
   }

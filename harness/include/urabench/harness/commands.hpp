@@ -10,7 +10,7 @@ void add_plan_command(CLI::App& app, int& exit_code);
 void add_run_command(CLI::App& app, int& exit_code);  // run and tables
 void add_synth_command(CLI::App& app, int& exit_code);
 void add_problems_command(CLI::App& app, int& exit_code);  // problems generate|import|keypoints
-void add_segment_command(CLI::App& app, int& exit_code);  // only in builds with LibTorch
+void add_segment_command(CLI::App& app, int& exit_code);  // in the LibTorch module (modules/torch_module.hpp)
 void add_figures_command(CLI::App& app, int& exit_code);  // figures, plots and report of a run
 void add_compare_command(CLI::App& app, int& exit_code);  // benchmark JSON against a baseline (perf gate)
 void add_merge_command(CLI::App& app, int& exit_code);  // the shard directories of one run into one
