@@ -82,7 +82,7 @@ TEST_F(Startup, ExecutableLinksNeitherLibTorchNorOmpl) {
 
 TEST_F(Startup, ModulesCarryNoRegistryAndExportOnlyEntryPoints) {
   // The registries live in the host only, so there is one of each; a module only makes objects.
-  for (const std::string module : {
+  for (const std::string& module : {
            std::string(URABENCH_IMGCODECS_MODULE),
 #ifdef URABENCH_TORCH_MODULE
            std::string(URABENCH_TORCH_MODULE),
