@@ -41,6 +41,11 @@ TrainingSample augment(const TrainingSample& sample, int input_size, const Augme
   if (chance(config.vertical_flip, rng)) {
     for (cv::Mat* m : {&out.rgb, &out.label, &out.valid}) cv::flip(*m, *m, 0);
   }
+  if (chance(config.right_angle_rotation, rng)) {
+    constexpr cv::RotateFlags kTurns[] = {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_180, cv::ROTATE_90_COUNTERCLOCKWISE};
+    const cv::RotateFlags turn = kTurns[uniform_int(0, 2, rng)];
+    for (cv::Mat* m : {&out.rgb, &out.label, &out.valid}) cv::rotate(*m, *m, turn);
+  }
   if (chance(config.rotation, rng)) {
     const double angle = std::uniform_real_distribution<double>(-180.0, 180.0)(rng);
     const cv::Point2f centre(input_size / 2.0f, input_size / 2.0f);

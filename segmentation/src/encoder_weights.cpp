@@ -14,6 +14,9 @@ void SegmentationModel::import_encoder_weights(const std::filesystem::path& file
   if (!std::filesystem::is_regular_file(file)) {
     throw core::InputError(fmt::format("{}: no such encoder weights file", file.string()));
   }
+  if (impl_->config.encoder_depth == 0) {
+    throw core::InputError(fmt::format("{}: a plain U-Net has no ResNet encoder to import weights into", file.string()));
+  }
   torch::jit::Module source;
   try {
     source = torch::jit::load(file.string(), impl_->device);

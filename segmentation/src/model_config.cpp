@@ -23,12 +23,23 @@ int parse_encoder(std::string_view name) {
   if (name == "resnet18") return 18;
   if (name == "resnet34") return 34;
   if (name == "resnet50") return 50;
-  throw core::InputError(fmt::format("unknown encoder '{}' (expected resnet18, resnet34 or resnet50)", name));
+  if (name == "plain") return 0;
+  throw core::InputError(fmt::format("unknown encoder '{}' (expected resnet18, resnet34, resnet50 or plain)", name));
+}
+
+std::string encoder_name(const ModelConfig& c) {
+  return c.encoder_depth == 0 ? std::string("plain") : fmt::format("resnet{}", c.encoder_depth);
 }
 
 void validate(const ModelConfig& c) {
-  if (c.encoder_depth != 18 && c.encoder_depth != 34 && c.encoder_depth != 50) {
-    throw core::InputError(fmt::format("encoder depth must be 18, 34 or 50, got {}", c.encoder_depth));
+  if (c.encoder_depth != 0 && c.encoder_depth != 18 && c.encoder_depth != 34 && c.encoder_depth != 50) {
+    throw core::InputError(fmt::format("encoder depth must be 18, 34 or 50 (or 0, plain), got {}", c.encoder_depth));
+  }
+  if (c.encoder_depth == 0 && c.architecture != Architecture::unet) {
+    throw core::InputError("the plain encoder exists only for the U-Net; DeepLabV3+ needs a ResNet");
+  }
+  if (c.base_width < 4 || c.base_width > 256) {
+    throw core::InputError(fmt::format("base width must be in 4..256, got {}", c.base_width));
   }
   if (c.input_size < 32 || c.input_size % 32 != 0) {
     throw core::InputError(fmt::format("input size must be a positive multiple of 32, got {}", c.input_size));
@@ -46,9 +57,10 @@ void validate(const ModelConfig& c) {
 }
 
 std::string to_json(const ModelConfig& c) {
-  nlohmann::json j{{"architecture", to_string(c.architecture)}, {"encoder", fmt::format("resnet{}", c.encoder_depth)},
+  nlohmann::json j{{"architecture", to_string(c.architecture)}, {"encoder", encoder_name(c)},
                    {"input_size", c.input_size},      {"image_size", c.image_size},
                    {"output_stride", c.output_stride}, {"atrous_rates", c.atrous_rates}};
+  if (c.encoder_depth == 0) j["base_width"] = c.base_width;  // older files never hold a plain encoder
   return j.dump();
 }
 
@@ -62,6 +74,7 @@ ModelConfig model_config_from_json(const std::string& text, const std::string& w
     c.image_size = j.at("image_size").get<int>();
     c.output_stride = j.at("output_stride").get<int>();
     c.atrous_rates = j.at("atrous_rates").get<std::vector<int>>();
+    if (j.contains("base_width")) c.base_width = j.at("base_width").get<int>();
   } catch (const nlohmann::json::exception& e) {
     throw core::InputError(fmt::format("{}: bad model config: {}", what, e.what()));
   } catch (const core::InputError& e) {

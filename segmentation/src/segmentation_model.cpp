@@ -7,6 +7,7 @@
 
 #include "deeplabv3plus.hpp"
 #include "model_impl.hpp"
+#include "plain_unet.hpp"
 #include "unet.hpp"
 #include "urabench/core/error.hpp"
 
@@ -20,6 +21,9 @@ std::string first_line(const std::string& s) { return s.substr(0, s.find('\n'));
 
 std::shared_ptr<SegmentationNetwork> make_network(const ModelConfig& config) {
   validate(config);
+  if (config.architecture == Architecture::unet && config.encoder_depth == 0) {
+    return std::make_shared<PlainUNet>(config.base_width);
+  }
   if (config.architecture == Architecture::unet) return std::make_shared<UNet>(config.encoder_depth);
   return std::make_shared<DeepLabV3Plus>(config.encoder_depth, config.output_stride, config.atrous_rates);
 }
@@ -56,15 +60,15 @@ void read_weights(SegmentationModel::Impl& impl, torch::serialize::InputArchive&
   try {
     impl.net->load(archive);
   } catch (const c10::Error& e) {
-    throw core::InputError(fmt::format("{}: weights do not fit a {} / resnet{} network: {}", what,
-                                       to_string(impl.config.architecture), impl.config.encoder_depth,
+    throw core::InputError(fmt::format("{}: weights do not fit a {} / {} network: {}", what,
+                                       to_string(impl.config.architecture), encoder_name(impl.config),
                                        first_line(e.what_without_backtrace())));
   }
   auto check = [&](const std::string& name, const torch::Tensor& t) {
     if (t.sizes().vec() != expected.at(name)) {
-      throw core::InputError(fmt::format("{}: tensor '{}' has shape {} but a {} / resnet{} network needs {}", what,
-                                         name, fmt::join(t.sizes().vec(), "x"), to_string(impl.config.architecture),
-                                         impl.config.encoder_depth, fmt::join(expected.at(name), "x")));
+      throw core::InputError(fmt::format("{}: tensor '{}' has shape {} but a {} / {} network needs {}", what, name,
+                                         fmt::join(t.sizes().vec(), "x"), to_string(impl.config.architecture),
+                                         encoder_name(impl.config), fmt::join(expected.at(name), "x")));
     }
   };
   for (const auto& p : impl.net->named_parameters()) check(p.key(), p.value());

@@ -1,5 +1,6 @@
-// Training loop; see training.hpp. Dice loss over the traversable class of the whole batch, with
-// no-data pixels masked out (URA* paper, Section III-A; Milletari et al. 2016 for the loss).
+// Training loop; see training.hpp. Dice loss over the traversable class of the whole batch (URA*
+// paper, Section III-A; Milletari et al. 2016), optionally with a weighted cross-entropy beside it,
+// with no-data pixels masked out.
 #include <fmt/format.h>
 #include <torch/optim.h>
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -63,6 +65,29 @@ torch::Tensor dice_loss(const torch::Tensor& p, const torch::Tensor& target, con
   return 1.0 - (2.0 * (pv * tv).sum() + kDiceSmooth) / (pv.sum() + tv.sum() + kDiceSmooth);
 }
 
+// The configured loss of a batch of logits (N, 2, H, W) against 0/1 targets, over valid pixels. The
+// cross-entropy is taken from log-softmax, not from the probability, so it stays finite when the
+// network is confident.
+torch::Tensor batch_loss(const TrainConfig& config, const torch::Tensor& logits, const torch::Tensor& target,
+                         const torch::Tensor& valid) {
+  const torch::Tensor log_p = torch::log_softmax(logits, 1);
+  const torch::Tensor log_traversable = log_p.select(1, detail::kTraversableClass);
+  const torch::Tensor dice = dice_loss(log_traversable.exp(), target, valid);
+  if (config.loss == Loss::dice) return dice;
+  const torch::Tensor log_other = log_p.select(1, 1 - detail::kTraversableClass);
+  const torch::Tensor bce = -(config.positive_weight * target * log_traversable + (1.0 - target) * log_other);
+  return (bce * valid).sum() / valid.sum().clamp_min(1.0) + dice;
+}
+
+double scheduled_rate(const TrainConfig& config, long step, long total_steps) {
+  if (config.schedule == Schedule::constant || total_steps <= 1) return config.learning_rate;
+  return config.learning_rate * 0.5 * (1.0 + std::cos(std::numbers::pi * static_cast<double>(step) / static_cast<double>(total_steps)));
+}
+
+void set_rate(torch::optim::Adam& optimizer, double rate) {
+  for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
+}
+
 std::string config_without_epochs(const TrainConfig& c) {
   nlohmann::json j = nlohmann::json::parse(to_json(c));
   j.erase("epochs");
@@ -88,6 +113,7 @@ std::vector<EpochRecord> read_metrics(const fs::path& file, int up_to_epoch) {
     std::getline(row, dl, ',');
     std::getline(row, iou, ',');
     row >> r.seconds;
+    if (row >> comma) row >> r.learning_rate;  // files before the schedule have no such column
     r.val_dice_loss = dl == "nan" ? std::nan("") : std::stod(dl);
     r.val_iou = iou == "nan" ? std::nan("") : std::stod(iou);
     if (r.epoch >= 1 && r.epoch <= up_to_epoch) records.push_back(r);
@@ -97,8 +123,11 @@ std::vector<EpochRecord> read_metrics(const fs::path& file, int up_to_epoch) {
 
 void write_metrics(const fs::path& file, const std::vector<EpochRecord>& records) {
   std::ostringstream out;
-  out << "epoch,loss,val_dice_loss,val_iou,seconds\n";
-  for (const auto& r : records) out << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.2f}\n", r.epoch, r.loss, r.val_dice_loss, r.val_iou, r.seconds);
+  out << "epoch,loss,val_dice_loss,val_iou,seconds,learning_rate\n";
+  for (const auto& r : records) {
+    out << fmt::format("{},{:.6f},{:.6f},{:.6f},{:.2f},{:.6g}\n", r.epoch, r.loss, r.val_dice_loss, r.val_iou,
+                       r.seconds, r.learning_rate);
+  }
   write_text(file, out.str());
 }
 
@@ -157,6 +186,9 @@ TrainingReport train_model(const TrainConfig& config, const std::vector<Labelled
   if (config.epochs < 1 || config.batch_size < 1 || config.samples_per_image < 1 || !(config.learning_rate > 0)) {
     throw core::InputError("epochs, batch size and samples per image must be >= 1 and the learning rate > 0");
   }
+  if (!(config.positive_weight > 0) || !std::isfinite(config.positive_weight)) {
+    throw core::InputError(fmt::format("the positive weight must be a finite number > 0, got {}", config.positive_weight));
+  }
   if (config.threads > 0) torch::set_num_threads(config.threads);
   fs::create_directories(out_dir);
 
@@ -196,6 +228,9 @@ TrainingReport train_model(const TrainConfig& config, const std::vector<Labelled
   }
 
   const int size = config.model.input_size;
+  const long windows = static_cast<long>(config.samples_per_image) * static_cast<long>(train_set.size());
+  const long steps_per_epoch = (windows + config.batch_size - 1) / config.batch_size;
+  const long total_steps = steps_per_epoch * config.epochs;
   for (int epoch = done + 1; epoch <= config.epochs; ++epoch) {
     const auto t0 = std::chrono::steady_clock::now();
     // Seeded per epoch, so a resumed run draws what an uninterrupted one would have.
@@ -208,7 +243,7 @@ TrainingReport train_model(const TrainConfig& config, const std::vector<Labelled
     std::shuffle(order.begin(), order.end(), rng);
 
     impl.net->train();
-    double loss_sum = 0;
+    double loss_sum = 0, rate = config.learning_rate;
     int batches = 0;
     for (std::size_t first = 0; first < order.size(); first += static_cast<std::size_t>(config.batch_size)) {
       const std::size_t last = std::min(order.size(), first + static_cast<std::size_t>(config.batch_size));
@@ -220,8 +255,9 @@ TrainingReport train_model(const TrainConfig& config, const std::vector<Labelled
         valid.push_back(s.valid);
       }
       const torch::Tensor x = detail::to_input_batch(rgb, impl.device);
-      const torch::Tensor p = detail::traversable_probability(*impl.net, x);
-      torch::Tensor loss = dice_loss(p, to_batch(label, impl.device), to_batch(valid, impl.device));
+      torch::Tensor loss = batch_loss(config, impl.net->forward(x), to_batch(label, impl.device), to_batch(valid, impl.device));
+      rate = scheduled_rate(config, (epoch - 1) * steps_per_epoch + batches, total_steps);
+      set_rate(optimizer, rate);
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();
@@ -232,6 +268,7 @@ TrainingReport train_model(const TrainConfig& config, const std::vector<Labelled
     EpochRecord rec;
     rec.epoch = epoch;
     rec.loss = loss_sum / batches;
+    rec.learning_rate = rate;
     rec.val_dice_loss = v.dice_loss;
     rec.val_iou = v.iou;
     rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

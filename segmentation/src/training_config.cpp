@@ -8,6 +8,21 @@
 
 namespace urabench::segmentation {
 
+Loss parse_loss(std::string_view name) {
+  if (name == "dice") return Loss::dice;
+  if (name == "bce_dice") return Loss::bce_dice;
+  throw core::InputError(fmt::format("unknown loss '{}' (expected dice or bce_dice)", name));
+}
+
+Schedule parse_schedule(std::string_view name) {
+  if (name == "constant") return Schedule::constant;
+  if (name == "cosine") return Schedule::cosine;
+  throw core::InputError(fmt::format("unknown learning-rate schedule '{}' (expected constant or cosine)", name));
+}
+
+std::string_view to_string(Loss loss) { return loss == Loss::dice ? "dice" : "bce_dice"; }
+std::string_view to_string(Schedule schedule) { return schedule == Schedule::constant ? "constant" : "cosine"; }
+
 TrainConfig training_profile(std::string_view profile, Architecture architecture, int encoder_depth) {
   TrainConfig c;
   c.profile = std::string(profile);
@@ -21,13 +36,22 @@ TrainConfig training_profile(std::string_view profile, Architecture architecture
     c.batch_size = 16;
     c.learning_rate = 1e-4;
   } else if (profile == "cpu") {
-    // 2 CPU cores: images at 768 px (roads stay ~6 px wide), 256 px windows, several per image.
-    c.model.image_size = 768;
-    c.model.input_size = 256;
-    c.epochs = 10;
-    c.batch_size = 8;
-    c.learning_rate = 1e-3;
+    // 2 CPU cores, random weights (docs/segmentation.md, "A CPU recipe", says what each choice
+    // bought): images at the planning scale (a 1500 px MRD tile at 600 px), 192 px windows in
+    // batches of 4, weighted cross-entropy plus Dice, Adam from 2e-3 on a cosine, flips and
+    // right-angle rotations (no resampling, so thin roads keep their edges).
+    c.model.image_size = 600;
+    c.model.input_size = 192;
+    c.epochs = 30;
+    c.batch_size = 4;
+    c.learning_rate = 2e-3;
     c.samples_per_image = 4;
+    c.loss = Loss::bce_dice;
+    c.positive_weight = 3;
+    c.schedule = Schedule::cosine;
+    c.augmentation = AugmentationConfig::none();
+    c.augmentation.horizontal_flip = c.augmentation.vertical_flip = 0.5;
+    c.augmentation.right_angle_rotation = 0.75;
   } else if (profile == "smoke") {
     c.model.image_size = 0;
     c.model.input_size = 64;
@@ -53,9 +77,12 @@ std::string to_json(const TrainConfig& c) {
                      {"horizontal_flip", a.horizontal_flip},
                      {"vertical_flip", a.vertical_flip},
                      {"rotation", a.rotation},
+                     {"right_angle_rotation", a.right_angle_rotation},
                      {"crop_min_scale", a.crop_min_scale}}},
                    {"seed", c.seed},
-                   {"loss", "dice (traversable class, no-data excluded)"},
+                   {"loss", to_string(c.loss)},
+                   {"positive_weight", c.positive_weight},
+                   {"schedule", to_string(c.schedule)},
                    {"optimizer", "adam"},
                    {"encoder_weights", c.encoder_weights}};
   return j.dump(2);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <set>
 
 #include "segmentation/synthetic_scene.hpp"
 #include "urabench/core/error.hpp"
@@ -215,6 +216,93 @@ TEST(SegmentationAugmentation, RotationMarksUncoveredCornersAsNoDataAndIsSeeded)
     }
   }
   EXPECT_GT(uncovered, 0);
+}
+
+// Every architecture must be able to learn one scene by heart with the CPU recipe's loss and
+// schedule. A network that cannot (a decoder that drops the low-level features, logits upsampled to
+// the wrong size, a loss on the wrong channel) fails here in seconds instead of training for an hour
+// to a low IoU. This is the check that tells a broken DeepLabV3+ from a starved one.
+struct OverfitCase {
+  const char* name;
+  Architecture architecture;
+  int encoder_depth;
+};
+
+class EveryArchitecture : public ::testing::TestWithParam<OverfitCase> {};
+
+TEST_P(EveryArchitecture, OverfitsOneSceneWithTheCpuRecipesLoss) {
+  const LabelledImage image = urabench::test::synthetic_scene(64, 64, 3);
+  TrainConfig c = training_profile("cpu", GetParam().architecture, GetParam().encoder_depth);
+  c.model.image_size = 0;
+  c.model.input_size = 64;
+  c.augmentation = AugmentationConfig::none();
+  c.epochs = 80;  // 80 Adam steps: DeepLabV3+ reaches 0.90 after 60, 0.93 after 80; the plain U-Net 0.99
+  c.samples_per_image = 4;
+  c.checkpoint_every = 1000;
+  c.device = "cpu";
+  const fs::path d = temp_dir(std::string("overfit_") + GetParam().name);
+  const TrainingReport r = train_model(c, {image}, {}, d);
+  const SegmentationScores s =
+      score_prediction(SegmentationModel::load(r.model_file, "cpu").predict(image.rgb), to_grid(image.label), nullptr);
+  EXPECT_GT(s.iou_traversable, 0.9) << GetParam().name;
+  EXPECT_LT(r.epochs.back().loss, 0.5 * r.epochs.front().loss);
+  // The cosine schedule: the full rate at the start, close to zero at the end.
+  EXPECT_GT(r.epochs.front().learning_rate, 0.9 * c.learning_rate);
+  EXPECT_LT(r.epochs.back().learning_rate, 0.01 * c.learning_rate);
+  fs::remove_all(d);
+}
+
+INSTANTIATE_TEST_SUITE_P(Segmentation, EveryArchitecture,
+                         ::testing::Values(OverfitCase{"plain_unet", Architecture::unet, 0},
+                                           OverfitCase{"deeplabv3plus_resnet18", Architecture::deeplabv3plus, 18}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SegmentationAugmentation, RightAngleRotationTurnsImageAndLabelExactly) {
+  const TrainingSample s = sample_of(urabench::test::synthetic_scene(64, 64, 23));
+  AugmentationConfig turn = AugmentationConfig::none();
+  turn.right_angle_rotation = 1.0;
+  std::mt19937_64 rng(3);
+  std::set<int> seen;
+  for (int i = 0; i < 20; ++i) {
+    const TrainingSample r = augment(s, 64, turn, rng);
+    EXPECT_EQ(cv::countNonZero(r.valid), 64 * 64);  // nothing uncovered
+    int matched = -1;
+    const cv::RotateFlags turns[] = {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_180, cv::ROTATE_90_COUNTERCLOCKWISE};
+    for (int k = 0; k < 3; ++k) {
+      cv::Mat rgb, label;
+      cv::rotate(s.rgb, rgb, turns[k]);
+      cv::rotate(s.label, label, turns[k]);
+      if (cv::norm(rgb, r.rgb, cv::NORM_INF) == 0 && cv::norm(label, r.label, cv::NORM_INF) == 0) matched = k;
+    }
+    ASSERT_GE(matched, 0) << "draw " << i << " is not a right-angle turn of image and label together";
+    seen.insert(matched);
+  }
+  EXPECT_EQ(seen.size(), 3u);
+}
+
+TEST(SegmentationTraining, RecipeNamesAndBadValuesAreChecked) {
+  EXPECT_EQ(parse_loss("bce_dice"), Loss::bce_dice);
+  EXPECT_EQ(parse_schedule("cosine"), Schedule::cosine);
+  EXPECT_THROW(parse_loss("focal"), InputError);
+  EXPECT_THROW(parse_schedule("step"), InputError);
+  EXPECT_THROW(validate(training_profile("cpu", Architecture::deeplabv3plus, 0).model), InputError);
+  TrainConfig c = training_profile("smoke", Architecture::unet, 0);
+  c.device = "cpu";
+  c.loss = Loss::bce_dice;
+  c.positive_weight = -1;
+  const fs::path d = temp_dir("bad_recipe");
+  EXPECT_THROW(train_model(c, {urabench::test::synthetic_scene(64, 64, 1)}, {}, d), InputError);
+  // A plain U-Net file says what it holds, and does not load as a ResNet U-Net.
+  ModelConfig plain = c.model;
+  plain.base_width = 8;
+  SegmentationModel::create(plain, 1, "cpu").save(d / "plain.pt");
+  const SegmentationModel loaded = SegmentationModel::load(d / "plain.pt", "cpu");
+  EXPECT_EQ(loaded.config().encoder_depth, 0);
+  EXPECT_EQ(loaded.config().base_width, 8);
+  ModelConfig resnet = plain;
+  resnet.encoder_depth = 18;
+  EXPECT_THROW(SegmentationModel::load_weights(d / "plain.pt", resnet, "cpu"), InputError);
+  fs::remove_all(d);
 }
 
 }  // namespace

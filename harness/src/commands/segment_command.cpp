@@ -27,7 +27,8 @@ namespace seg = urabench::segmentation;
 struct TrainOptions {
   std::string dataset = "mrd", split = "train", data, arch = "unet", encoder = "resnet50", profile = "cpu", out;
   std::optional<int> epochs, batch, input_size, image_size, samples_per_image, threads;
-  std::optional<double> lr, aug_prob;
+  std::optional<double> lr, aug_prob, positive_weight;
+  std::optional<std::string> loss, schedule;
   std::uint64_t seed = 1;
   int val_count = -1, limit = 0;
   bool resume = false;
@@ -71,6 +72,9 @@ void run_train(const TrainOptions& o) {
   if (o.image_size) c.model.image_size = *o.image_size;
   if (o.samples_per_image) c.samples_per_image = *o.samples_per_image;
   if (o.lr) c.learning_rate = *o.lr;
+  if (o.loss) c.loss = seg::parse_loss(*o.loss);
+  if (o.positive_weight) c.positive_weight = *o.positive_weight;
+  if (o.schedule) c.schedule = seg::parse_schedule(*o.schedule);
   if (o.aug_prob) c.augmentation.crop = c.augmentation.horizontal_flip = c.augmentation.vertical_flip =
       c.augmentation.rotation = *o.aug_prob;
   if (o.threads) c.threads = *o.threads;
@@ -99,14 +103,20 @@ void run_train(const TrainOptions& o) {
   std::vector<seg::LabelledImage> train, val;
   for (const auto& p : pairs) train.push_back(load_pair(p));
   for (const auto& p : val_pairs) val.push_back(load_pair(p));
-  fmt::print("training {} resnet{} ({} profile) on {} images, validating on {}; {} epochs, batch {}, {} px windows "
+  fmt::print("training {} {} ({} profile) on {} images, validating on {}; {} epochs, batch {}, {} px windows "
              "of images at {} px\n",
-             o.arch, c.model.encoder_depth, c.profile, train.size(), val.size(), c.epochs, c.batch_size,
+             o.arch, seg::encoder_name(c.model), c.profile, train.size(), val.size(), c.epochs, c.batch_size,
              c.model.input_size, c.model.image_size);
   std::fflush(stdout);
+  double seconds_so_far = 0;
+  int epochs_this_run = 0;
   const seg::TrainingReport r = seg::train_model(c, train, val, o.out, o.resume, [&](const seg::EpochRecord& e) {
-    fmt::print("epoch {}/{}  loss {:.4f}  val Dice loss {:.4f}  val IoU {:.2f}%  ({:.1f} s)\n", e.epoch, c.epochs,
-               e.loss, e.val_dice_loss, 100 * e.val_iou, e.seconds);
+    // The ETA extrapolates this process's mean epoch time (a resumed run's earlier epochs ran elsewhere).
+    seconds_so_far += e.seconds;
+    ++epochs_this_run;
+    const double eta = seconds_so_far / epochs_this_run * (c.epochs - e.epoch);
+    fmt::print("epoch {}/{}  loss {:.4f}  val Dice loss {:.4f}  val IoU {:.2f}%  lr {:.2g}  ({:.1f} s, ETA {:.0f} min)\n",
+               e.epoch, c.epochs, e.loss, e.val_dice_loss, 100 * e.val_iou, e.learning_rate, e.seconds, eta / 60);
     std::fflush(stdout);
   });
   fmt::print("model: {}\n", r.model_file.string());
@@ -194,7 +204,7 @@ void add_segment_command(CLI::App& app, int& exit_code) {
   train->add_option("--split", t->split, "training split")->capture_default_str();
   train->add_option("--data", t->data, "data root (default $URABENCH_DATA or /work/shared/datasets)");
   train->add_option("--arch", t->arch, "unet or deeplabv3plus")->capture_default_str();
-  train->add_option("--encoder", t->encoder, "resnet18, resnet34 or resnet50")->capture_default_str();
+  train->add_option("--encoder", t->encoder, "resnet18, resnet34, resnet50, or plain (U-Net only)")->capture_default_str();
   train->add_option("--profile", t->profile, "paper, cpu or smoke")->capture_default_str();
   train->add_option("--out", t->out, "output folder (model.pt, checkpoint.pt, config.json, metrics.csv)")->required();
   train->add_option("--epochs", t->epochs, "epochs (profile default)");
@@ -203,6 +213,9 @@ void add_segment_command(CLI::App& app, int& exit_code) {
   train->add_option("--image-size", t->image_size, "resize images to this longer side first; 0 = native");
   train->add_option("--samples-per-image", t->samples_per_image, "augmented windows per image and epoch");
   train->add_option("--lr", t->lr, "Adam learning rate (profile default)");
+  train->add_option("--loss", t->loss, "dice or bce_dice (profile default)");
+  train->add_option("--pos-weight", t->positive_weight, "bce_dice: weight of the traversable pixels (profile default)");
+  train->add_option("--schedule", t->schedule, "learning rate: constant or cosine (profile default)");
   train->add_option("--aug-prob", t->aug_prob, "probability of each augmentation (default 0.75)");
   train->add_option("--seed", t->seed, "seed")->capture_default_str();
   train->add_option("--val-count", t->val_count, "training images held out for validation (default: a tenth)");

@@ -11,7 +11,9 @@ struct AugmentationConfig {
   double crop = 0.75, horizontal_flip = 0.75, vertical_flip = 0.75, rotation = 0.75;
   // A random crop takes a window of side in [crop_min_scale, 1] x input_size and resizes it up.
   double crop_min_scale = 0.75;
-  static AugmentationConfig none() { return {0, 0, 0, 0, 1}; }
+  // Probability of a rotation by 90, 180 or 270 degrees (exact: no resampling, no uncovered corners).
+  double right_angle_rotation = 0;
+  static AugmentationConfig none() { return {0, 0, 0, 0, 1, 0}; }
 };
 
 // One training example: 8-bit RGB, label 0/1 (CV_8U), valid 0/1 (CV_8U, 0 on no-data).
@@ -20,7 +22,7 @@ struct TrainingSample {
 };
 
 // Cuts an input_size x input_size example out of `sample` (at a random place when it is larger) and
-// augments it. Rotation fills the uncovered corners as no-data (valid = 0).
+// augments it (crop, flips, right-angle rotation, rotation, in that order). Rotation fills the uncovered corners as no-data (valid = 0).
 TrainingSample augment(const TrainingSample& sample, int input_size, const AugmentationConfig& config,
                        std::mt19937_64& rng);
 

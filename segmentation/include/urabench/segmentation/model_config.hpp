@@ -13,12 +13,15 @@ enum class Architecture { unet, deeplabv3plus };
 std::string_view to_string(Architecture a);
 // "unet" or "deeplabv3plus" (also "deeplab"); anything else is an InputError.
 Architecture parse_architecture(std::string_view name);
-// "resnet18" / "resnet34" / "resnet50" -> 18 / 34 / 50; anything else is an InputError.
+// "resnet18" / "resnet34" / "resnet50" -> 18 / 34 / 50, "plain" -> 0 (U-Net only: the classic
+// U-Net encoder, no ResNet); anything else is an InputError.
 int parse_encoder(std::string_view name);
 
 struct ModelConfig {
   Architecture architecture = Architecture::unet;
-  int encoder_depth = 50;  // ResNet-18, -34 or -50 (the paper's)
+  int encoder_depth = 50;  // ResNet-18, -34 or -50 (the paper's); 0 = the plain U-Net encoder
+  // Plain U-Net only: the width of its first level (then x2 per level, four levels).
+  int base_width = 16;
   // Side of the square network input in pixels; larger images are tiled (multiple of 32).
   int input_size = 256;
   // Every image is first resized so that its longer side is image_size (the paper: 1536), and the
@@ -32,6 +35,8 @@ struct ModelConfig {
   friend bool operator==(const ModelConfig&, const ModelConfig&) = default;
 };
 
+// "resnet50", "plain", ...: the encoder as --encoder spells it.
+std::string encoder_name(const ModelConfig& config);
 // Throws InputError naming the first bad field.
 void validate(const ModelConfig& config);
 std::string to_json(const ModelConfig& config);

@@ -17,12 +17,29 @@
 
 namespace urabench::segmentation {
 
+// The training loss over the pixels that have imagery. `dice`: the paper's soft Dice loss on the
+// traversable class. `bce_dice`: binary cross-entropy, the traversable pixels weighted by
+// `positive_weight`, plus the soft Dice loss (docs/segmentation.md says what each bought).
+enum class Loss { dice, bce_dice };
+// The learning rate per optimizer step: constant, or a cosine from learning_rate down to 0 over all
+// the steps of `epochs` epochs (Loshchilov & Hutter 2017, without restarts).
+enum class Schedule { constant, cosine };
+
+// InputError for other names.
+Loss parse_loss(std::string_view name);
+Schedule parse_schedule(std::string_view name);
+std::string_view to_string(Loss loss);
+std::string_view to_string(Schedule schedule);
+
 struct TrainConfig {
   std::string profile;
   ModelConfig model;
   int epochs = 15;
   int batch_size = 16;
   double learning_rate = 1e-4;
+  Loss loss = Loss::dice;
+  double positive_weight = 1;  // bce_dice only
+  Schedule schedule = Schedule::constant;
   int samples_per_image = 1;  // augmented examples drawn from each training image per epoch
   int checkpoint_every = 1;   // epochs between checkpoints; the last epoch is always saved
   AugmentationConfig augmentation;
@@ -44,7 +61,8 @@ struct LabelledImage {
 
 struct EpochRecord {
   int epoch = 0;  // 1-based
-  double loss = 0;  // mean training Dice loss over the epoch's batches
+  double loss = 0;  // mean training loss over the epoch's batches
+  double learning_rate = 0;  // at the epoch's last step
   double val_dice_loss = 0, val_iou = 0;  // NaN without validation images
   double seconds = 0;
 };
