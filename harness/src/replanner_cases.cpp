@@ -18,7 +18,10 @@ replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
   replanning::SimulationOptions o;
   planners::ParamReader reader(j, "simulation");
   reader.read("sensor_radius", o.sensor_radius).read("sensor_rays", o.sensor_rays).read("max_steps", o.max_steps);
+  std::string pattern = replanning::to_string(o.sensor_pattern);
+  reader.read("sensor_pattern", pattern);
   reader.finish();
+  o.sensor_pattern = replanning::parse_ray_pattern(pattern);
   return o;
 }
 

@@ -10,7 +10,10 @@ nlohmann::json DStarLiteParams::to_json() const {
   return {{"belief", to_string(belief.kind)},
           {"belief_threshold", belief.threshold},
           {"heuristic", to_string(heuristic)},
-          {"check_invariants", check_invariants}};
+          {"check_invariants", check_invariants},
+          {"diagonal_cost", diagonal_cost},
+          {"rhs_after_obstacle", rhs_infinite_after_obstacle ? "infinity" : "best_successor"},
+          {"tie_breaking", authors_ties ? "authors" : "urabench"}};
 }
 
 DStarLiteParams DStarLiteParams::with(const nlohmann::json& overrides, const std::string& planner) const {
@@ -19,7 +22,13 @@ DStarLiteParams DStarLiteParams::with(const nlohmann::json& overrides, const std
   planners::ParamReader reader(overrides, planner);
   reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold).read("heuristic", heuristic_name)
       .read("check_invariants", p.check_invariants);
+  std::string rhs_rule = p.rhs_infinite_after_obstacle ? "infinity" : "best_successor";
+  std::string ties = p.authors_ties ? "authors" : "urabench";
+  reader.read("diagonal_cost", p.diagonal_cost).read("rhs_after_obstacle", rhs_rule).read("tie_breaking", ties);
   reader.finish();
+  p.diagonal_cost = detail::finish_diagonal_cost(planner, p.diagonal_cost);
+  p.rhs_infinite_after_obstacle = detail::finish_choice(planner, "rhs_after_obstacle", rhs_rule, "best_successor", "infinity");
+  p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "urabench", "authors");
   detail::finish_belief(planner, belief_name, p.belief);
   p.heuristic = detail::finish_heuristic(planner, heuristic_name);
   return p;
@@ -29,7 +38,11 @@ DStarLite::DStarLite(DStarLiteParams params, std::string name) : name_(std::move
 
 void DStarLite::initialise(const BeliefMap& belief, core::Cell start, core::Cell goal) {
   belief_ = &belief;
+  model_.length_diagonal = params_.diagonal_cost;
   costs_.build(belief, model_);
+  core_.set_rhs_infinite_after_increase(params_.rhs_infinite_after_obstacle);
+  core_.set_authors_move_order(params_.authors_ties);
+  core_.set_authors_keys(params_.authors_ties);
   expanded_before_ = core_.expanded();
   core_.initialise(belief.width(), belief.height(), start, goal, &costs_, ReplanHeuristic{.kind = params_.heuristic, .goal = goal});
   search();

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -74,14 +75,16 @@ DStarKey DStarLiteCore::key(std::uint32_t s) const {
   const double m = std::min(g_[s], rhs_[s]);
   if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), s);
   const Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
-  return DStarKey::of(m + h_.evaluate(start_, c, start_goal_distance_) + km_, static_cast<float>(m), s);
+  const double h = h_.evaluate(start_, c, start_goal_distance_);
+  return DStarKey::of(authors_keys_ ? (m + km_) + h : (m + h) + km_, static_cast<float>(m), s);
 }
 
 DStarKey DStarLiteCore::start_key() const {
   const std::uint32_t s = index(start_);
   const double m = std::min(g_[s], rhs_[s]);
   if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), s);
-  return DStarKey::of(m + 0.0 + km_, static_cast<float>(m), s);  // the same sum as key(s) with h = 0
+  // The same sum as key(s) with h = 0 (in either order).
+  return DStarKey::of(authors_keys_ ? (m + km_) + 0.0 : (m + 0.0) + km_, static_cast<float>(m), s);
 }
 
 double DStarLiteCore::best_successor(std::uint32_t s) const {
@@ -156,7 +159,14 @@ void DStarLiteCore::next_closed() {
 
 void DStarLiteCore::expand_until_start_consistent() {
   const std::uint32_t start_i = index(start_);
-  while (!open_.empty() && (before_start(open_.top_key(), start_key()) || rhs_[start_i] > g_[start_i])) {
+  const auto go_on = [&] {
+    if (authors_keys_) {  // (k1, k2) < (k1, k2) of the start, exactly
+      const DStarKey top = open_.top_key(), start = start_key();
+      return top.f_bits() < start.f_bits() || (top.f_bits() == start.f_bits() && top.h_value() < start.h_value());
+    }
+    return before_start(open_.top_key(), start_key());
+  };
+  while (!open_.empty() && (go_on() || rhs_[start_i] > g_[start_i])) {
     const std::uint32_t u = open_.top_id();
     const DStarKey k_old = open_.top_key();
     const DStarKey k_new = key(u);
@@ -217,7 +227,7 @@ void DStarLiteCore::cost_changed(std::uint32_t v, double old_straight, double ol
     if (c_old > c_new) {
       rhs_[u] = std::min(rhs_[u], c_new + g_[v]);
     } else if (rhs_[u] == c_old + g_[v]) {
-      rhs_[u] = best_successor(u);
+      rhs_[u] = rhs_infinite_after_increase_ ? kInfinity : best_successor(u);
     }
     update_vertex(u);
   }
@@ -239,10 +249,20 @@ double DStarLiteCore::start_cost() const {
   return best_successor(s);
 }
 
+namespace {
+
+// The authors' neighbour order (DLITE.py, RRA.py get_neighbors), for their tie-breaking of moves.
+constexpr std::array<core::Step, 8> kAuthorsNeighbours{{
+    {-1, 0, 1.0}, {1, 0, 1.0}, {0, -1, 1.0}, {0, 1, 1.0},
+    {-1, 1, core::kSqrt2}, {1, 1, core::kSqrt2}, {-1, -1, core::kSqrt2}, {1, -1, core::kSqrt2},
+}};
+
+}  // namespace
+
 std::optional<Cell> DStarLiteCore::best_move(Cell from) const {
   double best = kInfinity;
   std::optional<Cell> next;
-  for (const core::Step& step : kEightNeighbours) {
+  for (const core::Step& step : authors_move_order_ ? kAuthorsNeighbours : kEightNeighbours) {
     const Cell n{from.x + step.dx, from.y + step.dy};
     if (n.x < 0 || n.y < 0 || n.x >= width_ || n.y >= height_) continue;
     const std::uint32_t t = index(n);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 #include "urabench/core/bresenham.hpp"
@@ -10,9 +11,27 @@
 
 namespace urabench::replanning {
 
-RayCastSensor::RayCastSensor(int radius, int rays) : radius_(radius), rays_(rays) {
+RayPattern parse_ray_pattern(const std::string& name) {
+  if (name == "urabench") return RayPattern::urabench;
+  if (name == "authors") return RayPattern::authors;
+  throw core::InputError(fmt::format("sensor_pattern must be \"urabench\" or \"authors\", got \"{}\"", name));
+}
+
+std::string to_string(RayPattern pattern) { return pattern == RayPattern::authors ? "authors" : "urabench"; }
+
+RayCastSensor::RayCastSensor(int radius, int rays, RayPattern pattern) : radius_(radius), rays_(rays), pattern_(pattern) {
   if (radius < 0) throw core::InputError(fmt::format("sensor radius must be >= 0, got {}", radius));
   if (rays < 1) throw core::InputError(fmt::format("sensor rays must be >= 1, got {}", rays));
+  if (pattern == RayPattern::authors) {
+    // numpy.linspace(0, 2 pi, N): k * step, the last one exactly 2 pi.
+    const double step = rays > 1 ? 2.0 * std::numbers::pi / (rays - 1) : 0.0;
+    for (int k = 0; k < rays; ++k) {
+      const double theta = k == rays - 1 && rays > 1 ? 2.0 * std::numbers::pi : k * step;
+      authors_cos_.push_back(radius * std::cos(theta));
+      authors_sin_.push_back(radius * std::sin(theta));
+    }
+    return;
+  }
   ray_begin_.reserve(static_cast<std::size_t>(rays) + 1);
   for (int r = 0; r < rays; ++r) {
     const double theta = 2.0 * std::numbers::pi * r / rays;
@@ -28,7 +47,52 @@ RayCastSensor::RayCastSensor(int radius, int rays) : radius_(radius), rays_(rays
 }
 
 template <class OnCell>
+void RayCastSensor::cast_authors(Cell robot, const core::BinaryGrid& ground_truth, OnCell&& on_cell) const {
+  const int w = ground_truth.width(), h = ground_truth.height();
+  // Visits (x, y); false when the ray stops there (an obstacle, which it does see).
+  const auto visit = [&](int x, int y) {
+    const auto i = static_cast<std::uint32_t>(y * w + x);
+    const bool traversable = ground_truth.data()[i] != 0;
+    on_cell(i, traversable);
+    return traversable;
+  };
+  for (int r = 0; r < rays_; ++r) {
+    int x0 = robot.x, y0 = robot.y;
+    const int x1 = static_cast<int>(robot.x + authors_cos_[static_cast<std::size_t>(r)]);  // truncation, as int()
+    const int y1 = static_cast<int>(robot.y + authors_sin_[static_cast<std::size_t>(r)]);
+    if (!visit(x0, y0)) continue;
+    const int xi = x1 - x0 > 0 ? 1 : -1, yi = y1 - y0 > 0 ? 1 : -1;
+    const int dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
+    const bool x_major = dy < dx;
+    int d = x_major ? 2 * dy - dx : 2 * dx - dy;
+    while (x_major ? x0 != x1 : y0 != y1) {
+      if (x_major) {
+        if (d > 0) {
+          y0 += yi;
+          d -= 2 * dx;
+        }
+        d += 2 * dy;
+        x0 += xi;
+      } else {
+        if (d > 0) {
+          x0 += xi;
+          d -= 2 * dy;
+        }
+        d += 2 * dx;
+        y0 += yi;
+      }
+      if (x0 < 0 || y0 < 0 || x0 >= w || y0 >= h) break;
+      if (!visit(x0, y0)) break;
+    }
+  }
+}
+
+template <class OnCell>
 void RayCastSensor::cast(Cell robot, const core::BinaryGrid& ground_truth, OnCell&& on_cell) const {
+  if (pattern_ == RayPattern::authors) {
+    cast_authors(robot, ground_truth, on_cell);
+    return;
+  }
   const int w = ground_truth.width(), h = ground_truth.height();
   const std::uint8_t* truth = ground_truth.data();
   // With the whole disk inside the grid (most robot positions) no ray can leave it: no bounds tests.

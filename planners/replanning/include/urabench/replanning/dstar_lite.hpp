@@ -14,9 +14,19 @@ struct DStarLiteParams {
   BeliefSpec belief{BeliefKind::free, 0.5f};
   ReplanHeuristic::Kind heuristic = ReplanHeuristic::Kind::octile;
   bool check_invariants = false;  // debug: verify the D* Lite invariants after every search (slow)
+  // The authors' D* Lite, switchable (docs/deviations.md); each default is the paper's reading.
+  // diagonal_cost: a diagonal move's cost, in [1, 2]; the authors' 2 (DLITE.py linkCostGrabber).
+  double diagonal_cost = core::kSqrt2;
+  // rhs_after_obstacle: "best_successor" (D* Lite) or "infinity" (the authors' defect,
+  // DStarLiteCore::set_rhs_infinite_after_increase).
+  bool rhs_infinite_after_obstacle = false;
+  // tie_breaking: "urabench" or "authors" (ties between equally cheap robot moves in their
+  // neighbour order, DStarLiteCore::set_authors_move_order).
+  bool authors_ties = false;
 
   nlohmann::json to_json() const;
-  // Keys: belief, belief_threshold, heuristic, check_invariants.
+  // Keys: belief, belief_threshold, heuristic, check_invariants, diagonal_cost, rhs_after_obstacle,
+  // tie_breaking.
   DStarLiteParams with(const nlohmann::json& overrides, const std::string& planner) const;
 };
 

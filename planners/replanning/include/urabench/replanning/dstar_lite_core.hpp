@@ -69,6 +69,21 @@ class DStarLiteCore {
   void compute_shortest_path();
   // AD*'s CLOSED / INCONS bookkeeping (see the header comment); off by default (plain D* Lite).
   void set_bounded_reexpansion(bool on) noexcept { bounded_ = on; }
+  // The authors' D* Lite (DLITE.py, the cost-change loop of DLITERUN) and URD* recompute the rhs of
+  // a cell whose best edge got dearer with a minimum that starts at infinity and is never lowered
+  // (the comparison is the wrong way round), so that rhs becomes infinity. On: do the same (a
+  // defect, offered to reproduce their numbers; rhs then is no longer min over successors).
+  void set_rhs_infinite_after_increase(bool on) noexcept { rhs_infinite_after_increase_ = on; }
+  // Ties between equally cheap moves of the robot (next_step, path): off, the first in
+  // kEightNeighbours order; on, the first in the authors' order (DLITE.py get_neighbors: left,
+  // right, up, down, then the diagonals (-1, 1), (1, 1), (-1, -1), (1, -1)).
+  void set_authors_move_order(bool on) noexcept { authors_move_order_ = on; }
+  // The authors' queue arithmetic (DLITE.py CalculateKey, ComputeShortestPath): k1 summed as
+  // (min(g, rhs) + k_m) + h rather than (min(g, rhs) + h) + k_m, and the search stops as soon as
+  // the top key is not below the start's, with no allowance for rounding (before_start). Equal
+  // keys then tie as they do in their run more often; not the exact heap order (theirs breaks
+  // ties by (x, y), ours by the cell index y * width + x).
+  void set_authors_keys(bool on) noexcept { authors_keys_ = on; }
   void move_start(core::Cell robot) {
     start_ = robot;
     start_goal_distance_ = h_.goal_distance(robot);
@@ -136,6 +151,9 @@ class DStarLiteCore {
   planners::search::PositionArray heap_pos_;
   planners::search::IndexedHeap<DStarKey, std::less<DStarKey>, 4> open_;
   bool bounded_ = false;
+  bool rhs_infinite_after_increase_ = false;
+  bool authors_move_order_ = false;
+  bool authors_keys_ = false;
   bool merge_pending_ = false;  // INCONS joins OPEN at the next search
   // One byte a cell: CLOSED of the current search as a 7-bit stamp (no clearing between searches,
   // a sweep every 127), and the INCONS membership flag of the list incons_.

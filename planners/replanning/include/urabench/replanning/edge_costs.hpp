@@ -26,12 +26,15 @@ struct CostModel {
   // URD* step terms; the authors' code adds 1 for straight and 1.1 for diagonal moves.
   double straight_step = 1.0;
   double diagonal_step = 1.1;
+  // `length` model: the cost of a diagonal move. sqrt(2) is its length; the authors' D* Lite
+  // (DLITE.py, linkCostGrabber) charged 2 and their RRA* (RRA.py) 1.
+  double length_diagonal = core::kSqrt2;
 
   // The cost of entering cell i is base + step: base is what depends on the cell (infinity when it
   // is blocked, 1 - M(i) for `uncertainty`, 0 for `length`), step what depends on the move.
   double base_cost(const BeliefMap& belief, std::size_t i) const;
   double straight_term() const noexcept { return kind == Kind::length ? 1.0 : straight_step; }
-  double diagonal_term() const noexcept { return kind == Kind::length ? core::kSqrt2 : diagonal_step; }
+  double diagonal_term() const noexcept { return kind == Kind::length ? length_diagonal : diagonal_step; }
   // {straight, diagonal} cost of entering cell i.
   std::pair<double, double> enter_costs(const BeliefMap& belief, std::size_t i) const {
     const double base = base_cost(belief, i);

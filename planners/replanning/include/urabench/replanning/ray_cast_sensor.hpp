@@ -5,6 +5,7 @@
 // state in the belief; rays are clipped at the grid border. Defaults R = 100, N = 500 follow the
 // paper (the authors' D* Lite used 300 rays).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "urabench/core/cell.hpp"
@@ -13,10 +14,21 @@
 
 namespace urabench::replanning {
 
+// Where the rays go and which cells they cover:
+//  urabench - ray r at angle 2 pi r / N, its end offset rounded, rasterised by core::bresenham;
+//  authors  - as the authors' replanners cast them (DLITE.py / URD.py castRays and bresenham): N
+//             angles from numpy's linspace(0, 2 pi, N), so the last repeats the first; the end
+//             point truncated towards zero in absolute coordinates; their own Bresenham variant
+//             (the minor coordinate steps when the error term is > 0, not >= 0).
+enum class RayPattern { urabench, authors };
+
+RayPattern parse_ray_pattern(const std::string& name);  // throws core::InputError
+std::string to_string(RayPattern pattern);
+
 class RayCastSensor {
  public:
   // Throws core::InputError for radius < 0 or rays < 1.
-  RayCastSensor(int radius = 100, int rays = 500);
+  RayCastSensor(int radius = 100, int rays = 500, RayPattern pattern = RayPattern::urabench);
 
   int radius() const noexcept { return radius_; }
   int rays() const noexcept { return rays_; }
@@ -38,9 +50,14 @@ class RayCastSensor {
  private:
   template <class OnCell>
   void cast(Cell robot, const core::BinaryGrid& ground_truth, OnCell&& on_cell) const;
+  // The authors' pattern, computed per scan (their end points depend on the robot cell).
+  template <class OnCell>
+  void cast_authors(Cell robot, const core::BinaryGrid& ground_truth, OnCell&& on_cell) const;
 
   int radius_;
   int rays_;
+  RayPattern pattern_ = RayPattern::urabench;
+  std::vector<double> authors_cos_, authors_sin_;  // radius * cos, radius * sin of their angles
   // Ray r covers offsets_[ray_begin_[r] .. ray_begin_[r + 1]), origin first; computed once.
   std::vector<Cell> offsets_;
   std::vector<std::uint32_t> ray_begin_;

@@ -14,6 +14,7 @@
 
 #include "urabench/core/grid.hpp"
 #include "urabench/replanning/belief.hpp"
+#include "urabench/replanning/ray_cast_sensor.hpp"
 #include "urabench/replanning/replanner.hpp"
 
 namespace urabench::replanning {
@@ -36,6 +37,7 @@ struct ReplanEvent {
 struct SimulationOptions {
   int sensor_radius = 100;  // cells (the paper)
   int sensor_rays = 500;    // the paper; the authors' D* Lite used 300
+  RayPattern sensor_pattern = RayPattern::urabench;  // "authors": their ray angles, end points, Bresenham
   std::uint64_t max_steps = 0;  // 0: 10 * (width + height)
   bool keep_final_belief = false;
   bool keep_replan_times = false;
