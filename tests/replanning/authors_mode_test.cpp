@@ -116,13 +116,17 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
 
 }  // namespace
 }  // namespace urabench::replanning
+// A diagnostic, not a check (it skips unless AUTHORS_PLANNER is set): runs a replanner on the
+// reference problem and prints where its trajectory leaves the authors'. Environment:
+// AUTHORS_PLANNER, AUTHORS_PARAMS (JSON), AUTHORS_REF (DLITE, RRA, URD), AUTHORS_RAYS,
+// AUTHORS_SENSOR (set: the authors' ray pattern).
 namespace urabench::replanning {
 TEST(AuthorsModeDebug, Dump) {
   URABENCH_REQUIRE_AUTHORS(p, "23429080_15", urabench::testing::kDynamicStart, urabench::testing::kDynamicGoal);
   const char* planner = std::getenv("AUTHORS_PLANNER");
   const char* params = std::getenv("AUTHORS_PARAMS");
   const char* ref = std::getenv("AUTHORS_REF");
-  if (!planner) GTEST_SKIP();
+  if (!planner) GTEST_SKIP() << "diagnostic: set AUTHORS_PLANNER to run it";
   auto r = make_replanner(planner, nlohmann::json::parse(params ? params : "{}"));
   SimulationOptions o;
   if (const char* rays = std::getenv("AUTHORS_RAYS")) o.sensor_rays = std::atoi(rays);
