@@ -15,6 +15,7 @@
 #include "authors_reference.hpp"
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/replanning/ray_cast_sensor.hpp"
 #include "urabench/replanning/registry.hpp"
 #include "urabench/replanning/simulate.hpp"
 
@@ -112,6 +113,27 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   const auto defaults = make_replanner("dstarlite")->parameters();
   EXPECT_EQ(defaults.at("diagonal_cost").get<double>(), std::sqrt(2.0));
   EXPECT_EQ(defaults.at("rhs_after_obstacle"), "best_successor");
+}
+
+// The authors' ray pattern, worked by hand from their castRays/bresenham: 5 rays are numpy's
+// linspace(0, 2 pi, 5) = 0, pi/2, pi, 3 pi/2, 2 pi. At 3 pi/2 the end x is int(5 + 3 cos(3 pi/2))
+// = int(4.999999999999999) = 4, not 5, and at 2 pi the end y is int(5 + 3 sin(2 pi)) = 4: truncation,
+// so those rays bend ((5, 4), (4, 3), (4, 2) and (6, 5), (7, 4), (8, 4)) where rounding keeps them straight.
+TEST(AuthorsMode, AuthorsRayPatternCoversTheCellsTheirCodeCovers) {
+  const core::ProbabilityGrid half(11, 11, 0.5f);
+  const core::BinaryGrid free(11, 11, 1);
+  BeliefMap belief(half, {BeliefKind::probability, 0.5f});
+  std::vector<std::uint32_t> changed;
+  const RayCastSensor sensor(3, 5, RayPattern::authors);
+  sensor.scan({5, 5}, free, belief, changed);
+  std::vector<core::Cell> seen;
+  for (const std::uint32_t i : changed) seen.push_back({static_cast<int>(i % 11), static_cast<int>(i / 11)});
+  std::sort(seen.begin(), seen.end(), [](core::Cell a, core::Cell b) { return std::pair{a.y, a.x} < std::pair{b.y, b.x}; });
+  const std::vector<core::Cell> expected{{4, 2}, {4, 3}, {5, 4}, {7, 4}, {8, 4}, {2, 5}, {3, 5}, {4, 5},
+                                         {5, 5}, {6, 5}, {7, 5}, {8, 5}, {5, 6}, {5, 7}, {5, 8}};
+  EXPECT_EQ(seen, expected);
+  EXPECT_EQ(parse_ray_pattern("authors"), RayPattern::authors);
+  EXPECT_THROW(parse_ray_pattern("random"), core::InputError);
 }
 
 }  // namespace
