@@ -76,7 +76,11 @@ const std::vector<Column>& columns() {
 
 }  // namespace
 
-std::string Record::key() const { return fmt::format("{}/{}/{}/{}/{}", dataset, split, image, problem, planner); }
+std::string Record::make_key(const std::string& dataset, const std::string& split, const std::string& image,
+                             int problem, const std::string& planner) {
+  return fmt::format("{}/{}/{}/{}/{}", dataset, split, image, problem, planner);
+}
+std::string Record::key() const { return make_key(dataset, split, image, problem, planner); }
 
 nlohmann::json to_json(const Record& r) {
   nlohmann::json j = {{"dataset", r.dataset}, {"split", r.split}, {"image", r.image}, {"problem", r.problem},

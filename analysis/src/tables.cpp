@@ -11,6 +11,7 @@
 
 #include "urabench/analysis/optimality_table.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/file_write.hpp"
 
 namespace urabench::analysis {
 namespace {
@@ -202,19 +203,13 @@ std::string table_csv(const std::vector<SummaryRow>& rows, const std::string& ki
 }
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + fmt::format(".tmp{}", ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw core::InputError(fmt::format("{}: cannot write", tmp));
-    out << text;
-    out.flush();
-    if (!out) throw core::InputError(fmt::format("{}: write failed", tmp));
-  }
-  std::filesystem::rename(tmp, path);
+  core::write_file_atomic(path, text);
 }
 
 std::string write_tables(const std::filesystem::path& dir, const std::vector<Record>& records, FailurePenalty penalty,
-                         std::uint64_t seed, std::size_t missing_cases) {
+                         std::uint64_t seed, std::size_t missing_cases, const std::string& footer) {
+  const std::string md_footer = footer.empty() ? "" : "\n" + footer + "\n";
+  const std::string tex_footer = footer.empty() ? "" : "% " + footer + "\n";
   const auto rows = summarize(records, penalty, seed);
   const std::string partial =
       missing_cases == 0 ? ""
@@ -224,17 +219,19 @@ std::string write_tables(const std::filesystem::path& dir, const std::vector<Rec
   std::string all;
   for (const std::string kind : {"static", "dynamic"}) {
     if (std::none_of(rows.begin(), rows.end(), [&](const SummaryRow& r) { return r.kind == kind; })) continue;
-    const std::string md = (partial.empty() ? "" : "> **" + partial + "**\n\n") + table_markdown(rows, kind, penalty);
+    const std::string md =
+        (partial.empty() ? "" : "> **" + partial + "**\n\n") + table_markdown(rows, kind, penalty) + md_footer;
     write_file_atomic(dir / fmt::format("table_{}.md", kind), md);
     write_file_atomic(dir / fmt::format("table_{}.tex", kind),
-                      (partial.empty() ? "" : "% " + partial + "\n") + table_latex(rows, kind));
+                      (partial.empty() ? "" : "% " + partial + "\n") + table_latex(rows, kind) + tex_footer);
     write_file_atomic(dir / fmt::format("table_{}.csv", kind), table_csv(rows, kind));
     all += md + "\n";
   }
   if (const auto optima = summarize_optimality(records); !optima.empty()) {
-    const std::string md = (partial.empty() ? "" : "> **" + partial + "**\n\n") + optimality_markdown(optima);
+    const std::string md = (partial.empty() ? "" : "> **" + partial + "**\n\n") + optimality_markdown(optima) + md_footer;
     write_file_atomic(dir / "table_optimality.md", md);
-    write_file_atomic(dir / "table_optimality.tex", (partial.empty() ? "" : "% " + partial + "\n") + optimality_latex(optima));
+    write_file_atomic(dir / "table_optimality.tex",
+                      (partial.empty() ? "" : "% " + partial + "\n") + optimality_latex(optima) + tex_footer);
     write_file_atomic(dir / "table_optimality.csv", optimality_csv(optima));
     all += md + "\n";
   }

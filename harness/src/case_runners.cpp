@@ -86,12 +86,22 @@ CaseOutcome run_static(planners::StaticPlanner& planner, const CaseContext& c) {
 
 }  // namespace
 
+nlohmann::json differing_parameters(const nlohmann::json& effective, const nlohmann::json& defaults) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [key, value] : effective.items()) {
+    if (!defaults.contains(key) || defaults.at(key) != value) out[key] = value;
+  }
+  return out;
+}
+
 std::vector<PlannerBlueprint> make_blueprints(const Experiment& e) {
   std::vector<PlannerBlueprint> out;
   for (const PlannerSpec& s : e.planners) {
     const auto planner = planners::make_static_planner(s.name, s.params);
-    out.push_back({PlannerKind::static_planner, s.name, s.label, s.params,
-                   hash_hex(s.name + planner->parameters().dump()), planner->optimal()});
+    const nlohmann::json effective = planner->parameters();
+    out.push_back({PlannerKind::static_planner, s.name, s.label, s.params, hash_hex(s.name + effective.dump()),
+                   planner->optimal(), effective,
+                   differing_parameters(effective, planners::make_static_planner(s.name, nlohmann::json::object())->parameters())});
   }
   append_replanner_blueprints(e, out);
   return out;
@@ -113,8 +123,10 @@ PlannerBlueprint follow_movement_rule(const PlannerBlueprint& b, bool corner_cut
   } catch (const core::InputError&) {
     throw refuse("it has no corner_cutting parameter");
   }
-  v.params_hash = hash_hex(v.name + planner->parameters().dump());
+  v.effective = planner->parameters();
+  v.params_hash = hash_hex(v.name + v.effective.dump());
   v.optimal = planner->optimal();
+  v.non_default = differing_parameters(v.effective, planners::make_static_planner(v.name, nlohmann::json::object())->parameters());
   return v;
 }
 

@@ -11,7 +11,6 @@
 #include <oneapi/tbb/version.h>
 #include <thread>
 
-#include "urabench/analysis/tables.hpp"
 
 namespace urabench::harness {
 namespace {
@@ -61,8 +60,5 @@ nlohmann::json build_manifest_base(const nlohmann::json& experiment, int threads
   };
 }
 
-void write_manifest(const std::filesystem::path& dir, const nlohmann::json& manifest) {
-  analysis::write_file_atomic(dir / "manifest.json", manifest.dump(2) + "\n");
-}
 
 }  // namespace urabench::harness

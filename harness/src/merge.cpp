@@ -11,8 +11,10 @@
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
 #include "urabench/harness/experiment.hpp"
+#include "urabench/harness/experiment_identity.hpp"
 #include "urabench/harness/manifest.hpp"
 #include "urabench/harness/record_writer.hpp"
+#include "urabench/harness/run_directory.hpp"
 #include "urabench/harness/runner.hpp"
 
 namespace urabench::harness {
@@ -93,6 +95,12 @@ void check_parts_agree(const std::vector<Part>& parts) {
     if (p.commit != ref.commit) throw differs("the commit", p.commit, ref.commit);
     if (p.shard_count != ref.shard_count) {
       throw differs("the shard count", std::to_string(p.shard_count), std::to_string(ref.shard_count));
+    }
+    const json mine = p.manifest.value(json::json_pointer("/identity/components"), json());
+    const json theirs = ref.manifest.value(json::json_pointer("/identity/components"), json());
+    if (const auto diffs = identity_differences(theirs, mine, ref.dir.string(), "here"); !diffs.empty()) {
+      throw InputError(fmt::format("{}: the experiment differs from {}'s:\n  {}", p.dir.string(), ref.dir.string(),
+                                   fmt::join(diffs, "\n  ")));
     }
     const auto [it, fresh] = by_shard.emplace(p.shard, &p);
     if (!fresh) {
@@ -233,7 +241,16 @@ MergeSummary merge_runs(const MergeOptions& options) {
     fmt::print(stderr, "merge: PARTIAL: {}\n", describe_missing(summary.missing, cases.size(), by_shard, n));
   }
 
-  fs::create_directories(options.out);
+  // --out: locked against other writers; a previous merge there is replaced, a run is not.
+  const RunDirectory out(options.out);
+  const RunDirectoryLock lock(options.out);
+  if (const auto previous = out.read_manifest(); previous && !previous->contains("merge")) {
+    throw InputError(fmt::format("{}: holds a run of `urabench run`, not a merge; merge into another --out",
+                                 options.out.string()));
+  } else if (!previous && out.holds_run()) {
+    throw InputError(fmt::format("{}: holds records but no manifest; merge into another --out", options.out.string()));
+  }
+  out.clear();
   records = write_sorted_records(options.out, std::move(records));
   summary.records = records.size();
   std::set<std::string> keys;
@@ -272,10 +289,11 @@ MergeSummary merge_runs(const MergeOptions& options) {
   manifest["skipped"] = skipped;
   manifest["seconds"] = seconds;  // the sum of the parts' wall times, not the elapsed time
   manifest["merge"] = {{"shard_count", n}, {"config_hash", ref.config_hash}, {"parts", listed}, {"missing", missing}};
-  write_manifest(options.out, manifest);
+  out.write_manifest(manifest);
 
-  summary.tables_markdown = analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty),
-                                                   e.seed, summary.missing.size());
+  summary.tables_markdown =
+      analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty), e.seed,
+                             summary.missing.size(), parameters_footer(manifest.value("planners", json())));
   return summary;
 }
 

@@ -28,6 +28,8 @@ std::vector<MovingAiMap> list_movingai(const DatasetSpec& d) {
     const std::vector<movingai::Scenario> scenarios = movingai::read_scenarios(entry.scenario_file);
     MovingAiMap m;
     m.image = datasets::ImageRecord{d.name, d.split, entry.stem, std::nullopt, entry.map_file};
+    m.map_file = entry.map_file;
+    m.scenario_file = entry.scenario_file;
     for (std::size_t k = 0; k < scenarios.size(); ++k) {
       const movingai::Scenario& s = scenarios[k];
       movingai::check_scenario(s, map, entry.scenario_file);

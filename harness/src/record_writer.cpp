@@ -34,15 +34,15 @@ void keep_finished_paths(const fs::path& file, const std::set<std::string>& done
     const std::string key = j["key"].get<std::string>();
     if (done.contains(key) && kept.insert(key).second) text += line + "\n";
   }
-  analysis::write_file_atomic(file, text);
+  core::write_file_atomic(file, text);
 }
 }  // namespace
 
-RecordWriter::RecordWriter(const fs::path& dir, bool resume, bool save_paths) : dir_(dir), save_paths_(save_paths) {
-  fs::create_directories(dir_);
-  const fs::path jsonl = dir_ / "records.jsonl";
+RecordWriter::RecordWriter(const RunDirectory& dir, bool resume, bool save_paths) : dir_(dir), save_paths_(save_paths) {
+  const fs::path jsonl = dir_.records();
   std::vector<analysis::Record> kept;
-  if (resume && fs::exists(jsonl)) {
+  std::error_code ec;
+  if (resume && fs::exists(jsonl, ec)) {
     bool truncated = false;
     kept = analysis::read_records_jsonl(jsonl.string(), &truncated);
     if (truncated) fmt::print(stderr, "resume: dropped a partial last record in {}\n", jsonl.string());
@@ -53,19 +53,21 @@ RecordWriter::RecordWriter(const fs::path& dir, bool resume, bool save_paths) : 
     }
     kept.swap(unique);
   }
-  analysis::write_file_atomic(jsonl, jsonl_text(kept));
-  analysis::write_file_atomic(dir_ / "records.csv", csv_text(kept));
-  jsonl_.open(jsonl, std::ios::app);
-  csv_.open(dir_ / "records.csv", std::ios::app);
-  if (!jsonl_ || !csv_) throw core::InputError(fmt::format("{}: cannot open records for writing", dir_.string()));
+  core::write_file_atomic(jsonl, jsonl_text(kept));
+  core::write_file_atomic(dir_.records_csv(), csv_text(kept));
+  jsonl_ = core::AppendFile(jsonl);
+  csv_ = core::AppendFile(dir_.records_csv());
   if (save_paths_) {
-    if (resume && fs::exists(dir_ / "paths.jsonl")) keep_finished_paths(dir_ / "paths.jsonl", done_);
-    paths_.open(dir_ / "paths.jsonl", resume ? std::ios::app : std::ios::trunc);
-    if (!paths_) throw core::InputError(fmt::format("{}: cannot open paths.jsonl", dir_.string()));
+    if (resume && fs::exists(dir_.paths(), ec)) {
+      keep_finished_paths(dir_.paths(), done_);
+    } else {
+      core::write_file_atomic(dir_.paths(), "");
+    }
+    paths_ = core::AppendFile(dir_.paths());
   }
 }
 
-void RecordWriter::append(const analysis::Record& record, const std::vector<core::Cell>* path) {
+bool RecordWriter::append(const analysis::Record& record, const std::vector<core::Cell>* path) {
   const std::string line = analysis::to_json(record).dump() + "\n";
   const std::string row = analysis::to_csv_row(record) + "\n";
   std::string path_line;
@@ -75,25 +77,45 @@ void RecordWriter::append(const analysis::Record& record, const std::vector<core
     path_line = nlohmann::json{{"key", record.key()}, {"path", cells}}.dump() + "\n";
   }
   std::lock_guard lock(mutex_);
-  if (!done_.insert(record.key()).second) return;
-  // The path goes first: a record on disk always has its path when paths are saved.
-  if (!path_line.empty()) paths_ << path_line << std::flush;
-  jsonl_ << line << std::flush;
-  csv_ << row << std::flush;
+  if (failed_) return false;
+  if (done_.contains(record.key())) return true;
+  try {
+    // The path goes first: a record on disk always has its path when paths are saved. The record
+    // counts once records.jsonl holds it (resume rebuilds records.csv from records.jsonl).
+    if (!path_line.empty()) paths_.append(path_line);
+    jsonl_.append(line);
+    done_.insert(record.key());
+    csv_.append(row);
+  } catch (const core::InputError& e) {
+    error_ = e.what();
+    failed_ = true;
+    return done_.contains(record.key());
+  }
+  return true;
+}
+
+std::string RecordWriter::error() const {
+  std::lock_guard lock(mutex_);
+  return error_;
+}
+
+std::size_t RecordWriter::recorded() const {
+  std::lock_guard lock(mutex_);
+  return done_.size();
 }
 
 std::vector<analysis::Record> RecordWriter::finalize() {
   std::lock_guard lock(mutex_);
   jsonl_.close();
   csv_.close();
-  if (paths_.is_open()) paths_.close();
-  return write_sorted_records(dir_, analysis::read_records_jsonl((dir_ / "records.jsonl").string()));
+  paths_.close();
+  return write_sorted_records(dir_.dir(), analysis::read_records_jsonl(dir_.records().string()));
 }
 
 std::vector<analysis::Record> write_sorted_records(const fs::path& dir, std::vector<analysis::Record> records) {
   records = analysis::sorted_by_key(std::move(records));
-  analysis::write_file_atomic(dir / "records.jsonl", jsonl_text(records));
-  analysis::write_file_atomic(dir / "records.csv", csv_text(records));
+  core::write_file_atomic(dir / RunDirectory::kRecords, jsonl_text(records));
+  core::write_file_atomic(dir / RunDirectory::kRecordsCsv, csv_text(records));
   return records;
 }
 

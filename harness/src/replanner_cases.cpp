@@ -24,6 +24,11 @@ replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
 
 }  // namespace
 
+nlohmann::json effective_simulation(const nlohmann::json& simulation) {
+  const replanning::SimulationOptions o = simulation_options(simulation);
+  return {{"sensor_radius", o.sensor_radius}, {"sensor_rays", o.sensor_rays}, {"max_steps", o.max_steps}};
+}
+
 PlannerSet::PlannerSet(const std::vector<PlannerBlueprint>& blueprints) : blueprints_(&blueprints) {
   static_.resize(blueprints.size());
   dynamic_.resize(blueprints.size());
@@ -41,8 +46,10 @@ void append_replanner_blueprints(const Experiment& e, std::vector<PlannerBluepri
       throw core::InputError(fmt::format("{}: label '{}' is used by a planner and a replanner", e.file.string(), s.label));
     }
     const auto r = replanning::make_replanner(s.name, s.params);
+    const nlohmann::json effective = r->parameters();
     out.push_back({PlannerKind::replanner, s.name, s.label, s.params,
-                   hash_hex(s.name + r->parameters().dump() + e.simulation.dump())});
+                   hash_hex(s.name + effective.dump() + e.simulation.dump()), false, effective,
+                   differing_parameters(effective, replanning::make_replanner(s.name, nlohmann::json::object())->parameters())});
   }
 }
 

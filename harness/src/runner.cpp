@@ -22,16 +22,76 @@
 #include "urabench/datasets/probability_source.hpp"
 #include "urabench/datasets/problems.hpp"
 #include "urabench/harness/case_runners.hpp"
+#include "urabench/harness/experiment_identity.hpp"
 #include "urabench/harness/manifest.hpp"
 #include "urabench/harness/movingai_cases.hpp"
 #include "urabench/harness/progress.hpp"
 #include "urabench/harness/record_writer.hpp"
+#include "urabench/harness/run_directory.hpp"
 
 namespace urabench::harness {
 namespace {
 
 namespace fs = std::filesystem;
 using core::InputError;
+using nlohmann::json;
+
+// The settings of a dataset that select its cases (not its resolved paths: the files' contents
+// are hashed instead).
+json dataset_settings(const DatasetSpec& d) {
+  json j = {{"type", d.type},
+            {"name", d.name},
+            {"split", d.split},
+            {"max_images", d.max_images},
+            {"max_problems_per_image", d.max_problems_per_image}};
+  if (d.type == "movingai") {
+    j["buckets"] = d.buckets;
+    j["corner_cutting"] = d.corner_cutting;
+  }
+  return j;
+}
+
+// Refuses to write where another run is (see RunOptions::resume/overwrite); with resume, checks
+// that the directory's experiment is this one and returns whether it saved paths.
+bool prepare_directory(const RunDirectory& dir, const RunOptions& options, const json& identity_now) {
+  if (!options.resume) {
+    if (!dir.holds_run()) return false;
+    if (!options.overwrite) {
+      throw InputError(fmt::format("{}: already holds a run; finish it with --resume, replace it with --overwrite, "
+                                   "or choose another --out",
+                                   dir.dir().string()));
+    }
+    fmt::print(stderr, "run: --overwrite: removing the previous run in {}\n", dir.dir().string());
+    dir.clear();
+    return false;
+  }
+  const auto manifest = dir.read_manifest();
+  if (!manifest) {
+    if (!dir.holds_run()) return false;  // nothing to resume: a fresh start
+    throw InputError(fmt::format("{}: holds records but no {}; cannot check what it would resume (start it afresh "
+                                 "with --overwrite, or choose another --out)",
+                                 dir.dir().string(), RunDirectory::kManifest));
+  }
+  const json stored = manifest->value("identity", json());
+  if (!stored.is_object() || !stored.contains("components")) {
+    throw InputError(fmt::format("{}: has no experiment identity (written by an older urabench); cannot check what "
+                                 "--resume would resume (start it afresh with --overwrite, or choose another --out)",
+                                 dir.manifest().string()));
+  }
+  std::vector<std::string> diffs =
+      identity_differences(stored.at("components"), identity_now.at("components"), "the run directory", "now");
+  const json shard = manifest->value("shard", json());
+  const json shard_now = {options.shard_index, options.shard_count};
+  if (shard != shard_now) {
+    diffs.push_back(fmt::format("shard: {} in the run directory, {} now", shard.dump(), shard_now.dump()));
+  }
+  if (!diffs.empty()) {
+    throw InputError(fmt::format("{}: --resume refused: this is not the experiment of the run directory:\n  {}\n"
+                                 "resume with the run's own configuration, or start a new run in another --out",
+                                 dir.dir().string(), fmt::join(diffs, "\n  ")));
+  }
+  return manifest->value("save_paths", false);
+}
 
 std::uint64_t mix(std::uint64_t h, const std::string& s) {
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
@@ -131,17 +191,19 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
   const std::size_t configured = blueprints.size();
   std::vector<ImageWork> images;
   std::vector<Case> cases;
+  std::vector<DatasetFiles> dataset_files;  // for the experiment's identity
   const auto add_cases = [&](std::size_t img) {
     const ImageWork& w = images[img];
     for (std::size_t p = 0; p < w.problems.size(); ++p) {
       for (std::size_t k = 0; k < configured; ++k) {
         const auto& pr = w.problems[p];
         cases.push_back({img, p, (*w.planners)[k],
-                         fmt::format("{}/{}/{}/{}/{}", pr.dataset, pr.split, pr.image, pr.id, blueprints[k].label)});
+                         analysis::Record::make_key(pr.dataset, pr.split, pr.image, pr.id, blueprints[k].label)});
       }
     }
   };
   for (const DatasetSpec& d : e.datasets) {
+    DatasetFiles& files = dataset_files.emplace_back(DatasetFiles{d.name + "/" + d.split, dataset_settings(d), "not present"});
     if (d.type == "movingai") {
       std::error_code ec;
       if (!fs::exists(d.path, ec)) {
@@ -158,10 +220,13 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
           variant->second.push_back(blueprints.size() - 1);
         }
       }
+      std::string hashes;
       for (MovingAiMap& m : list_movingai(d)) {
+        if (!options.list_only) hashes += file_hash(m.map_file) + file_hash(m.scenario_file);
         images.push_back({std::move(m.image), std::move(m.problems), {}, std::move(m.maps), &variant->second});
         add_cases(images.size() - 1);
       }
+      files.files_hash = hash_hex(hashes);
       continue;
     }
     const bool synthetic = d.name == "synthetic";
@@ -174,6 +239,7 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
       continue;
     }
     const auto listing = datasets::list_split(d.name, d.split, root.value_or(fs::path{}));
+    files.files_hash = file_hash(d.problems);
     std::map<std::string, const datasets::ImageRecord*> by_stem;
     for (const auto& r : listing) by_stem[r.stem] = &r;
     std::map<std::string, std::vector<datasets::Problem>> problems_by_image;
@@ -220,12 +286,27 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
     check_run_memory(big->grid_width, big->grid_height, blueprints.size(), threads, available_memory_bytes());
   }
 
-  RecordWriter writer(options.out, options.resume, options.save_paths);
+  // From here on this process is the directory's only writer (run_directory.hpp).
+  const json source_json = {{"name", source->name()}, {"parameters", source->parameters()}};
+  const json identity_now = identity(identity_components(e, source_json, configured, blueprints, dataset_files));
+  const RunDirectory dir(options.out);
+  const RunDirectoryLock lock(options.out);
+  dir.remove_stale_temporaries();
+  bool save_paths = options.save_paths;
+  if (prepare_directory(dir, options, identity_now) && !save_paths) {
+    fmt::print(stderr, "resume: the run saved its paths, so this one does too ({})\n", dir.paths().string());
+    save_paths = true;
+  }
+  // The manifest goes first: a directory with records always has the manifest that --resume checks.
   nlohmann::json manifest = build_manifest_base(e.as_json, threads);
   manifest["shard"] = {options.shard_index, options.shard_count};
   manifest["status"] = "running";
-  manifest["source"] = {{"name", source->name()}, {"parameters", source->parameters()}};
-  write_manifest(options.out, manifest);
+  manifest["source"] = source_json;
+  manifest["save_paths"] = save_paths;
+  manifest["planners"] = planner_entries(blueprints);
+  manifest["identity"] = identity_now;
+  dir.write_manifest(manifest);
+  RecordWriter writer(dir, options.resume, save_paths);
 
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (static_cast<int>(i % static_cast<std::size_t>(options.shard_count)) != options.shard_index) continue;
@@ -251,7 +332,7 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
                                  std::chrono::duration<double>(budgeted ? std::min(options.time_budget_seconds, 1e9) : 0.0));
   const auto budget_spent = [&] { return budgeted && std::chrono::steady_clock::now() >= deadline; };
   tbb::parallel_for_each(work.begin(), work.end(), [&](ImageWork* w) {
-    if (budget_spent()) {
+    if (budget_spent() || writer.failed()) {
       not_run.fetch_add(w->cases.size(), std::memory_order_relaxed);
       return;
     }
@@ -267,7 +348,7 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
       load_error = ex.what();
     }
     tbb::parallel_for_each(w->cases.begin(), w->cases.end(), [&](std::size_t ci) {
-      if (budget_spent()) {
+      if (budget_spent() || writer.failed()) {  // a failed write stops scheduling: nothing more could be kept
         not_run.fetch_add(1, std::memory_order_relaxed);
         return;
       }
@@ -277,7 +358,10 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
       CaseContext ctx{e, p, maps ? &*maps : nullptr, load_error, bp,
                       case_seed(e.seed, p.dataset, p.image, std::to_string(p.id), bp.label)};
       CaseOutcome out = run_case(planner_sets.local(), c.planner, ctx);
-      writer.append(out.record, options.save_paths ? &out.path : nullptr);
+      if (!writer.append(out.record, save_paths ? &out.path : nullptr)) {
+        not_run.fetch_add(1, std::memory_order_relaxed);
+        return;
+      }
       progress.tick();
       ran.fetch_add(1, std::memory_order_relaxed);
     });
@@ -291,13 +375,38 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
     summary.not_run_seconds = spent * static_cast<double>(summary.not_run) / static_cast<double>(summary.ran);
   }
 
-  const auto records = writer.finalize();
+  std::vector<analysis::Record> records;
+  std::string write_error;
+  if (writer.failed()) {
+    write_error = writer.error();
+  } else {
+    try {
+      records = writer.finalize();
+    } catch (const InputError& ex) {
+      write_error = ex.what();
+    }
+  }
+  if (!write_error.empty()) {
+    // Stopped: every record on disk is whole, and --resume finishes the rest once space is back.
+    summary.write_error = write_error;
+    summary.recorded = writer.recorded();
+    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    manifest["status"] = "incomplete (a write failed; finish with --resume)";
+    manifest["write_error"] = write_error;
+    try {
+      dir.write_manifest(manifest);
+    } catch (const InputError&) {
+      // the manifest still says "running", which --resume accepts as well
+    }
+    return summary;
+  }
+  summary.recorded = records.size();
   for (const auto& r : records) {
     summary.errors += r.error.empty() ? 0 : 1;
     if (!r.optimality_failure.empty()) summary.optimality_failures.push_back(r.key() + ": " + r.optimality_failure);
   }
-  summary.tables_markdown =
-      analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty), e.seed);
+  summary.tables_markdown = analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty),
+                                                   e.seed, 0, parameters_footer(manifest["planners"]));
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   manifest["status"] = summary.not_run > 0 ? "incomplete (time budget spent)" : "complete";
   manifest["cases"] = {{"in_shard", summary.cases}, {"ran", summary.ran},         {"resumed", summary.resumed},
@@ -305,7 +414,7 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
                        {"optimality_failures", summary.optimality_failures.size()}};
   manifest["skipped"] = summary.skipped;
   manifest["seconds"] = summary.seconds;
-  write_manifest(options.out, manifest);
+  dir.write_manifest(manifest);
   return summary;
 }
 

@@ -26,3 +26,16 @@ urabench_test(test_merge
   DEPS urabench::analysis)
 add_dependencies(test_merge urabench)
 target_compile_definitions(test_merge PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
+
+urabench_test(test_run_dir
+  SOURCES run_directory_test.cpp
+  DEPS urabench::analysis urabench::planners urabench::replanning)
+add_dependencies(test_run_dir urabench)
+target_compile_definitions(test_run_dir PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
+
+# The soak test (issue 20): concurrent runs, a SIGKILL storm and a full disk; a few tens of seconds.
+urabench_test(test_soak
+  SOURCES soak_test.cpp
+  DEPS urabench::analysis)
+add_dependencies(test_soak urabench)
+target_compile_definitions(test_soak PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")

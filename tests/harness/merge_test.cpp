@@ -155,6 +155,7 @@ TEST_F(Merge, AResumedRunGivesTheSameTables) {
   std::string half;
   for (std::size_t i = lines.size() / 2; i-- > 0;) half += lines[i] + "\n";
   spit(resumed / "records.jsonl", half);
+  fs::copy_file(root() / "single" / "manifest.json", resumed / "manifest.json");  // a run writes it first
   run(resumed, "--resume");
   EXPECT_EQ(untimed(resumed), untimed(root() / "single"));
   for (const char* t : kTables) EXPECT_EQ(without_times(resumed / t), without_times(root() / "single" / t)) << t;
@@ -186,6 +187,41 @@ TEST_F(Merge, RefusesADifferentCommit) {
   const auto r = merge(all_parts());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find(part(0).string() + ": the commit is 0123abc"), std::string::npos) << r.out;
+}
+
+// The identity is compared component by component (here: the problem files' bytes, which the
+// configuration hash cannot see), and the difference is named.
+TEST_F(Merge, RefusesADifferentIdentity) {
+  auto m = manifest(part(2));
+  m["identity"]["components"]["datasets"]["synthetic/test"]["files"] = "0000000000000000";
+  set_manifest(part(2), m);
+  const auto r = merge(all_parts());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("the experiment differs from"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("datasets.synthetic/test.files: 0000000000000000"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "merged"));
+}
+
+TEST_F(Merge, RefusesToMergeOverARunAndReplacesAMerge) {
+  // Over a run of `urabench run`: refused, the run untouched.
+  fs::copy(root() / "single", dir_ / "merged");
+  const std::string records = slurp(dir_ / "merged" / "records.jsonl");
+  auto r = merge(all_parts());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("holds a run of `urabench run`, not a merge"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(dir_ / "merged" / "records.jsonl"), records);
+  // Over an earlier merge: replaced whole, no stale file survives.
+  fs::remove_all(dir_ / "merged");
+  ASSERT_EQ(merge(all_parts()).status, 0);
+  spit(dir_ / "merged" / "paths.jsonl", "{\"key\": \"stale\"}\n");
+  spit(dir_ / "merged" / "table_optimality.md", "stale\n");
+  r = merge(all_parts());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "merged" / "paths.jsonl"));
+  EXPECT_FALSE(fs::exists(dir_ / "merged" / "table_optimality.md"));
+  EXPECT_EQ(untimed(dir_ / "merged"), untimed(root() / "single"));
+  // The manifest says what ran: the planners with their effective parameters.
+  EXPECT_EQ(manifest(dir_ / "merged")["planners"].size(), 4u);
 }
 
 TEST_F(Merge, RefusesADifferentShardCount) {

@@ -95,6 +95,8 @@ TEST_F(RunCommand, ResumeAfterACrashLosesNothingAndDuplicatesNothing) {
   std::getline(in, line);
   cut << line.substr(0, line.size() / 2);
   cut.close();
+  // A run writes its manifest before any record; --resume checks it.
+  fs::copy_file(dir_ / "full" / "manifest.json", dir_ / "crashed" / "manifest.json");
   const std::string out = run("crashed", "--resume");
   const auto resumed = records("crashed");
   std::set<std::string> keys;

@@ -27,6 +27,7 @@
 #include "urabench/datasets/dataset.hpp"
 #include "urabench/datasets/probability_source.hpp"
 #include "urabench/datasets/scene.hpp"
+#include "urabench/harness/run_directory.hpp"
 #include "urabench/harness/commands.hpp"
 #include "urabench/harness/planning_input.hpp"
 #include "urabench/harness/runner.hpp"
@@ -530,6 +531,8 @@ FiguresSummary write_figures(const FiguresOptions& o) {
   for (const auto& [model, dir] : o.predictions) {
     if (!fs::is_directory(dir)) throw InputError(fmt::format("--pred {}={}: not a directory", model, dir.string()));
   }
+  std::optional<RunDirectoryLock> lock;  // figures and report are written into the run directory
+  if (fs::is_directory(o.dir)) lock.emplace(o.dir);
   Context c{o, read_run(o.dir), {}, nullptr, std::nullopt, {}, {}};
   c.planners = planner_styles(c.run);
   const auto& e = c.run.manifest.at("experiment");

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "urabench/analysis/record.hpp"
@@ -13,6 +14,8 @@
 #include "urabench/core/error.hpp"
 #include "urabench/harness/commands.hpp"
 #include "urabench/harness/experiment.hpp"
+#include "urabench/harness/experiment_identity.hpp"
+#include "urabench/harness/run_directory.hpp"
 #include "urabench/harness/runner.hpp"
 
 namespace urabench::harness {
@@ -22,7 +25,7 @@ struct RunCli {
   std::string config, out = "runs/latest", shard = "0/1", data;
   int threads = 0;
   double time_budget = 0.0;
-  bool resume = false, save_paths = false, quiet = false;
+  bool resume = false, overwrite = false, save_paths = false, quiet = false;
   bool figures = false;
 };
 
@@ -37,12 +40,21 @@ void run(const RunCli& o, int& exit_code) {
   }
   options.time_budget_seconds = o.time_budget;
   std::tie(options.shard_index, options.shard_count) = parse_shard(o.shard);
+  if (o.resume && o.overwrite) throw core::InputError("--resume and --overwrite exclude each other");
   options.resume = o.resume;
+  options.overwrite = o.overwrite;
   options.save_paths = o.save_paths;
   if (o.figures) options.save_paths = true;  // the path figures draw paths.jsonl
   options.progress = !o.quiet;
   if (!o.data.empty()) options.data_root = o.data;
   const RunSummary s = run_experiment(e, options);
+  if (!s.write_error.empty()) {
+    fmt::print(stderr, "run '{}' stopped: {}\n{} of {} case(s) of this shard are recorded in {}; no new case was "
+               "started after the failure. Free space (or fix the cause) and finish with --resume.\n",
+               e.name, s.write_error, s.recorded, s.cases, o.out);
+    exit_code = 1;
+    return;
+  }
   std::cout << s.tables_markdown;
   fmt::print(stderr, "run '{}': {} cases in this shard, {} run now, {} resumed, {} errors, {:.1f} s -> {}\n", e.name,
              s.cases, s.ran, s.resumed, s.errors, s.seconds, o.out);
@@ -76,6 +88,7 @@ void run(const RunCli& o, int& exit_code) {
 struct TableInputs {
   std::uint64_t seed = analysis::kDefaultTableSeed;
   std::size_t missing_cases = 0;
+  std::string footer;  // the planners' non-default parameters, when the manifest lists them
 };
 TableInputs table_inputs(const std::filesystem::path& dir) {
   const auto file = dir / "manifest.json";
@@ -95,6 +108,7 @@ TableInputs table_inputs(const std::filesystem::path& dir) {
   if (manifest.contains("merge") && manifest["merge"].contains("missing") && manifest["merge"]["missing"].is_array()) {
     in.missing_cases = manifest["merge"]["missing"].size();
   }
+  if (manifest.contains("planners")) in.footer = parameters_footer(manifest["planners"]);
   return in;
 }
 
@@ -111,7 +125,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-budget", o->time_budget,
                   "seconds after which no new case starts; the rest is reported, for --resume (0 = none)")
       ->default_val(0);
-  cmd->add_flag("--resume", o->resume, "keep finished records in --out and run only the rest");
+  cmd->add_flag("--resume", o->resume,
+                "keep finished records in --out and run only the rest (refused unless --out holds this experiment)");
+  cmd->add_flag("--overwrite", o->overwrite, "replace the run that --out already holds (without it, that is refused)");
   cmd->add_flag("--save-paths", o->save_paths, "also write every path to paths.jsonl");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_flag("--figures", o->figures, "then write figures and report.md/html (as `urabench figures`; implies --save-paths)");
@@ -124,9 +140,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
   tables->add_option("--failure-penalty", *penalty, "2max (authors' code), max (paper text) or exclude")->default_val("2max");
   tables->callback([dir, penalty] {
     const std::filesystem::path d = *dir;
-    const auto records = analysis::read_records_jsonl((d / "records.jsonl").string());
+    const RunDirectory run_dir(d);
+    std::optional<RunDirectoryLock> lock;  // no run or merge may be writing it meanwhile
+    if (std::filesystem::is_directory(d)) lock.emplace(d);
+    const auto records = analysis::read_records_jsonl(run_dir.records().string());
     const TableInputs in = table_inputs(d);
-    std::cout << analysis::write_tables(d, records, analysis::parse_failure_penalty(*penalty), in.seed, in.missing_cases);
+    std::cout << analysis::write_tables(d, records, analysis::parse_failure_penalty(*penalty), in.seed, in.missing_cases,
+                                        in.footer);
   });
 }
 

@@ -41,7 +41,11 @@ struct Record {
   double optimal_tolerance = 0.0;  // how far a cost may lie from optimal_length and still be optimal
   std::string optimality_failure;
 
-  std::string key() const;  // "dataset/split/image/problem/planner"
+  // The resume key "dataset/split/image/problem/planner": a case is done when a record with its key
+  // is in records.jsonl. The one formatter of that key; the runner names its cases through make_key.
+  std::string key() const;
+  static std::string make_key(const std::string& dataset, const std::string& split, const std::string& image,
+                              int problem, const std::string& planner);
 };
 
 nlohmann::json to_json(const Record& r);

@@ -55,11 +55,15 @@ std::string table_csv(const std::vector<SummaryRow>& rows, const std::string& ki
 // Writes table_static.{md,tex,csv} and table_dynamic.{md,tex,csv} (for the kinds present), and
 // table_optimality.{md,tex,csv} when records carry known optima (optimality_table.hpp), into dir,
 // each through a temporary file and a rename. Returns the Markdown of every table written. `seed` is
-// the experiment's (see summarize); missing_cases > 0 (a partial merge) is stated above each table.
+// the experiment's (see summarize); missing_cases > 0 (a partial merge) is stated above each table;
+// a footer (one line: which planner parameters differ from the defaults) goes below each Markdown and
+// LaTeX table (as a `%` comment there).
 std::string write_tables(const std::filesystem::path& dir, const std::vector<Record>& records, FailurePenalty penalty,
-                         std::uint64_t seed = kDefaultTableSeed, std::size_t missing_cases = 0);
+                         std::uint64_t seed = kDefaultTableSeed, std::size_t missing_cases = 0,
+                         const std::string& footer = "");
 
-// Writes text to path atomically (temporary file in the same folder, then rename).
+// Writes text to path atomically (core::write_file_atomic: temporary file in the same folder, every
+// write checked, then rename; the temporary file is removed on failure).
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace urabench::analysis

@@ -29,7 +29,11 @@ struct PlannerBlueprint {
   nlohmann::json params;  // overrides as written in the experiment
   std::string params_hash;  // of the parameters in effect
   bool optimal = false;     // returns minimum-cost paths (StaticPlanner::optimal), checked against known optima
+  nlohmann::json effective = nlohmann::json::object();    // the parameters in effect (defaults + overrides)
+  nlohmann::json non_default = nlohmann::json::object();  // those of `effective` that differ from the defaults
 };
+// The keys of `effective` whose values differ from `defaults` (a key the defaults lack counts as differing).
+nlohmann::json differing_parameters(const nlohmann::json& effective, const nlohmann::json& defaults);
 std::vector<PlannerBlueprint> make_blueprints(const Experiment& e);
 // `b` made to follow a dataset's movement rule: its overrides with corner_cutting set, unless the
 // experiment set it for this planner. Throws core::InputError for a planner without that parameter.
@@ -66,6 +70,8 @@ struct CaseOutcome {
 
 // The replanner half lives in replanner_cases.cpp, next to the replanning library.
 void append_replanner_blueprints(const Experiment& e, std::vector<PlannerBlueprint>& out);
+// The robot and sensor options in effect (defaults + the experiment's [simulation]), as JSON.
+nlohmann::json effective_simulation(const nlohmann::json& simulation);
 CaseOutcome run_replanner_case(PlannerSet& planners, std::size_t planner_index, const CaseContext& context);
 
 // Shared pieces of the case runners.

@@ -1,5 +1,7 @@
 #pragma once
-// manifest.json: what produced a run (config, versions, machine, commit, seed), rewritten atomically.
+// manifest.json: what produced a run (config, versions, machine, commit, seed). The runner adds the
+// shard, status, source, planners with their effective parameters, and the experiment's identity
+// (experiment_identity.hpp); RunDirectory::write_manifest writes it (atomically).
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +9,5 @@
 namespace urabench::harness {
 
 nlohmann::json build_manifest_base(const nlohmann::json& experiment, int threads);
-void write_manifest(const std::filesystem::path& dir, const nlohmann::json& manifest);
 
 }  // namespace urabench::harness

@@ -19,6 +19,7 @@ datasets::SceneMaps movingai_scene_maps(const datasets::movingai::Map& map);
 struct MovingAiMap {
   datasets::ImageRecord image;               // dataset d.name, split "scen", stem = map stem
   std::vector<datasets::Problem> problems;   // id = the scenario's index in its file (0-based)
+  std::filesystem::path map_file, scenario_file;  // the files it was read from
   datasets::SceneMaps maps;
 };
 

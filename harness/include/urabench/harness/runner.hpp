@@ -16,7 +16,11 @@ struct RunOptions {
   int threads = 0;  // 0 = all hardware threads
   int shard_index = 0;
   int shard_count = 1;
+  // Without resume, a directory that already holds a run is refused, or with overwrite cleared first
+  // (RunDirectory::clear); a run never mixes its files with another's. With resume, the directory's
+  // manifest must hold this experiment's identity and shard (experiment_identity.hpp).
   bool resume = false;
+  bool overwrite = false;
   bool save_paths = false;
   bool progress = true;
   std::optional<std::filesystem::path> data_root;  // overrides the experiment's and $URABENCH_DATA
@@ -30,7 +34,11 @@ struct RunSummary {
   std::size_t ran = 0;        // run now
   std::size_t resumed = 0;    // already in the records
   std::size_t errors = 0;     // error records among all records
-  std::size_t not_run = 0;    // left unscheduled because the time budget was spent
+  std::size_t not_run = 0;    // left unscheduled because the time budget was spent or a write failed
+  std::size_t recorded = 0;   // records in records.jsonl at the end
+  // Non-empty when a write failed: the run stopped scheduling, the tables were not written, and
+  // --resume finishes the rest once the cause (e.g. a full disk) is gone.
+  std::string write_error;
   // Records of optimal planners whose cost missed a known optimum (MovingAI), with their keys and reasons.
   std::vector<std::string> optimality_failures;
   std::optional<double> not_run_seconds;  // estimated wall time they need (from the cases that ran)
