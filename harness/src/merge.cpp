@@ -10,6 +10,7 @@
 #include "urabench/analysis/record.hpp"
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/file_write.hpp"
 #include "urabench/harness/experiment.hpp"
 #include "urabench/harness/experiment_identity.hpp"
 #include "urabench/harness/manifest.hpp"
@@ -37,7 +38,7 @@ struct Part {
 
 json read_manifest(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(fmt::format("{}: not a directory", dir.string()));
-  const fs::path file = dir / "manifest.json";
+  const fs::path file = RunDirectory(dir).manifest();
   std::ifstream in(file);
   if (!in) throw InputError(fmt::format("{}: no manifest.json (not an output directory of `urabench run`)", dir.string()));
   json j = json::parse(in, nullptr, false);
@@ -52,7 +53,7 @@ Part read_part(const fs::path& dir) {
   Part p;
   p.dir = dir;
   p.manifest = read_manifest(dir);
-  const fs::path file = dir / "manifest.json";
+  const fs::path file = RunDirectory(dir).manifest();
   const json shard = p.manifest.value("shard", json());
   if (!shard.is_array() || shard.size() != 2 || !shard[0].is_number_integer() || !shard[1].is_number_integer() ||
       shard[1].get<int>() < 1 || shard[0].get<int>() < 0 || shard[0].get<int>() >= shard[1].get<int>()) {
@@ -70,10 +71,10 @@ Part read_part(const fs::path& dir) {
   if (!commit.is_string()) throw InputError(fmt::format("{}: no 'git.commit'", file.string()));
   p.commit = commit.get<std::string>();
   bool truncated = false;
-  p.records = analysis::read_records_jsonl((dir / "records.jsonl").string(), &truncated);
+  p.records = analysis::read_records_jsonl(RunDirectory(dir).records().string(), &truncated);
   if (truncated) {
     fmt::print(stderr, "merge: {}: ignored a partial last record (the task was killed while writing it)\n",
-               (dir / "records.jsonl").string());
+               RunDirectory(dir).records().string());
   }
   return p;
 }
@@ -113,7 +114,7 @@ void check_parts_agree(const std::vector<Part>& parts) {
 // Every case of the experiment, in the runner's order (so that case i belongs to shard i % N).
 std::vector<std::string> enumerate_cases(const Part& ref, int shard_count, const std::optional<fs::path>& data_root,
                                          std::vector<std::string>& skipped) {
-  const Experiment e = parse_experiment(ref.manifest.at("experiment"), ref.dir / "manifest.json");
+  const Experiment e = parse_experiment(ref.manifest.at("experiment"), RunDirectory(ref.dir).manifest());
   RunOptions o;
   o.list_only = true;
   o.threads = 1;
@@ -129,7 +130,7 @@ std::vector<std::string> enumerate_cases(const Part& ref, int shard_count, const
 std::optional<std::string> merged_paths(const std::vector<Part>& parts, const std::set<std::string>& keys) {
   std::map<std::string, std::string> lines;
   for (const Part& p : parts) {
-    std::ifstream in(p.dir / "paths.jsonl");
+    std::ifstream in(RunDirectory(p.dir).paths());
     if (!in) return std::nullopt;
     std::string line;
     while (std::getline(in, line)) {
@@ -259,13 +260,11 @@ MergeSummary merge_runs(const MergeOptions& options) {
     summary.errors += r.error.empty() ? 0 : 1;
   }
   if (const auto paths = merged_paths(parts, keys)) {
-    analysis::write_file_atomic(options.out / "paths.jsonl", *paths);
-  } else if (fs::exists(options.out / "paths.jsonl")) {
-    fs::remove(options.out / "paths.jsonl");  // not every part saved paths: a stale file would mislead
-  }
+    core::write_file_atomic(out.paths(), *paths);
+  }  // else: not every part saved paths, and out.clear() removed any earlier paths.jsonl
 
   const Part& ref = parts.front();
-  const Experiment e = parse_experiment(ref.manifest.at("experiment"), ref.dir / "manifest.json");
+  const Experiment e = parse_experiment(ref.manifest.at("experiment"), RunDirectory(ref.dir).manifest());
   json manifest = ref.manifest;  // experiment, versions, git, source of the run
   json listed = json::array();
   double seconds = 0.0;

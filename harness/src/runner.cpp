@@ -239,13 +239,13 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
       continue;
     }
     const auto listing = datasets::list_split(d.name, d.split, root.value_or(fs::path{}));
-    files.files_hash = file_hash(d.problems);
     std::map<std::string, const datasets::ImageRecord*> by_stem;
     for (const auto& r : listing) by_stem[r.stem] = &r;
     std::map<std::string, std::vector<datasets::Problem>> problems_by_image;
     for (const auto& p : datasets::read_problems_csv(d.problems)) {
       if (p.dataset == d.name && p.split == d.split) problems_by_image[p.image].push_back(p);
     }
+    files.files_hash = file_hash(d.problems);  // after the reader, whose messages say what is wrong with it
     if (problems_by_image.empty()) {
       throw InputError(fmt::format("{}: no problems for dataset '{}' split '{}'", d.problems.string(), d.name, d.split));
     }

@@ -298,8 +298,12 @@ TEST_F(RunDirectoryTest, ManifestListsEffectiveParametersAndEveryRecordResolvesT
       EXPECT_EQ(p["params"]["alpha"], 7.5);
       EXPECT_EQ(p["non_default"], json({{"alpha", 7.5}}));
     }
-    if (key.first == "heavy") EXPECT_EQ(p["params"]["weight"], 2.5);
-    if (key.first == "astar") EXPECT_TRUE(p["non_default"].empty()) << p.dump();
+    if (key.first == "heavy") {
+      EXPECT_EQ(p["params"]["weight"], 2.5);
+    }
+    if (key.first == "astar") {
+      EXPECT_TRUE(p["non_default"].empty()) << p.dump();
+    }
   }
   std::size_t resolved = 0;
   for (const Record& r : urabench::analysis::read_records_jsonl((dir_ / "m" / "records.jsonl").string())) {

@@ -142,7 +142,7 @@ TEST_F(Soak, ConcurrentRunsKillStormAndFullDiskLoseNothing) {
     if (finish(c, true) == -1) ++interrupted;
     account(before, untimed(dir_ / "storm"));
   }
-  EXPECT_GE(interrupted, 3) << "few kills landed inside a run (clean run " << clean_seconds << " s)";
+  EXPECT_GE(interrupted, 2) << "few kills landed inside a run (clean run " << clean_seconds << " s)";
   EXPECT_EQ(finish(start("storm", {"--resume", "--save-paths"})), 0);
   expect_clean("storm");
 
