@@ -1,5 +1,5 @@
 urabench_library(core
-  SOURCES src/grid.cpp src/npy.cpp src/map_io.cpp src/module.cpp src/image_codecs.cpp
+  SOURCES src/grid.cpp src/npy.cpp src/map_io.cpp src/module.cpp src/image_codecs.cpp src/file_write.cpp
   DEPS opencv_core opencv_imgproc fmt::fmt
   PRIVATE_DEPS ${CMAKE_DL_LIBS})
 target_include_directories(urabench_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

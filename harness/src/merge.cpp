@@ -10,9 +10,12 @@
 #include "urabench/analysis/record.hpp"
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/file_write.hpp"
 #include "urabench/harness/experiment.hpp"
+#include "urabench/harness/experiment_identity.hpp"
 #include "urabench/harness/manifest.hpp"
 #include "urabench/harness/record_writer.hpp"
+#include "urabench/harness/run_directory.hpp"
 #include "urabench/harness/runner.hpp"
 
 namespace urabench::harness {
@@ -35,7 +38,7 @@ struct Part {
 
 json read_manifest(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(fmt::format("{}: not a directory", dir.string()));
-  const fs::path file = dir / "manifest.json";
+  const fs::path file = RunDirectory(dir).manifest();
   std::ifstream in(file);
   if (!in) throw InputError(fmt::format("{}: no manifest.json (not an output directory of `urabench run`)", dir.string()));
   json j = json::parse(in, nullptr, false);
@@ -50,7 +53,7 @@ Part read_part(const fs::path& dir) {
   Part p;
   p.dir = dir;
   p.manifest = read_manifest(dir);
-  const fs::path file = dir / "manifest.json";
+  const fs::path file = RunDirectory(dir).manifest();
   const json shard = p.manifest.value("shard", json());
   if (!shard.is_array() || shard.size() != 2 || !shard[0].is_number_integer() || !shard[1].is_number_integer() ||
       shard[1].get<int>() < 1 || shard[0].get<int>() < 0 || shard[0].get<int>() >= shard[1].get<int>()) {
@@ -68,10 +71,10 @@ Part read_part(const fs::path& dir) {
   if (!commit.is_string()) throw InputError(fmt::format("{}: no 'git.commit'", file.string()));
   p.commit = commit.get<std::string>();
   bool truncated = false;
-  p.records = analysis::read_records_jsonl((dir / "records.jsonl").string(), &truncated);
+  p.records = analysis::read_records_jsonl(RunDirectory(dir).records().string(), &truncated);
   if (truncated) {
     fmt::print(stderr, "merge: {}: ignored a partial last record (the task was killed while writing it)\n",
-               (dir / "records.jsonl").string());
+               RunDirectory(dir).records().string());
   }
   return p;
 }
@@ -94,6 +97,12 @@ void check_parts_agree(const std::vector<Part>& parts) {
     if (p.shard_count != ref.shard_count) {
       throw differs("the shard count", std::to_string(p.shard_count), std::to_string(ref.shard_count));
     }
+    const json mine = p.manifest.value(json::json_pointer("/identity/components"), json());
+    const json theirs = ref.manifest.value(json::json_pointer("/identity/components"), json());
+    if (const auto diffs = identity_differences(theirs, mine, ref.dir.string(), "here"); !diffs.empty()) {
+      throw InputError(fmt::format("{}: the experiment differs from {}'s:\n  {}", p.dir.string(), ref.dir.string(),
+                                   fmt::join(diffs, "\n  ")));
+    }
     const auto [it, fresh] = by_shard.emplace(p.shard, &p);
     if (!fresh) {
       throw InputError(fmt::format("{}: shard {} is given twice, here and in {}", p.dir.string(),
@@ -105,7 +114,7 @@ void check_parts_agree(const std::vector<Part>& parts) {
 // Every case of the experiment, in the runner's order (so that case i belongs to shard i % N).
 std::vector<std::string> enumerate_cases(const Part& ref, int shard_count, const std::optional<fs::path>& data_root,
                                          std::vector<std::string>& skipped) {
-  const Experiment e = parse_experiment(ref.manifest.at("experiment"), ref.dir / "manifest.json");
+  const Experiment e = parse_experiment(ref.manifest.at("experiment"), RunDirectory(ref.dir).manifest());
   RunOptions o;
   o.list_only = true;
   o.threads = 1;
@@ -121,7 +130,7 @@ std::vector<std::string> enumerate_cases(const Part& ref, int shard_count, const
 std::optional<std::string> merged_paths(const std::vector<Part>& parts, const std::set<std::string>& keys) {
   std::map<std::string, std::string> lines;
   for (const Part& p : parts) {
-    std::ifstream in(p.dir / "paths.jsonl");
+    std::ifstream in(RunDirectory(p.dir).paths());
     if (!in) return std::nullopt;
     std::string line;
     while (std::getline(in, line)) {
@@ -233,7 +242,16 @@ MergeSummary merge_runs(const MergeOptions& options) {
     fmt::print(stderr, "merge: PARTIAL: {}\n", describe_missing(summary.missing, cases.size(), by_shard, n));
   }
 
-  fs::create_directories(options.out);
+  // --out: locked against other writers; a previous merge there is replaced, a run is not.
+  const RunDirectory out(options.out);
+  const RunDirectoryLock lock(options.out);
+  if (const auto previous = out.read_manifest(); previous && !previous->contains("merge")) {
+    throw InputError(fmt::format("{}: holds a run of `urabench run`, not a merge; merge into another --out",
+                                 options.out.string()));
+  } else if (!previous && out.holds_run()) {
+    throw InputError(fmt::format("{}: holds records but no manifest; merge into another --out", options.out.string()));
+  }
+  out.clear();
   records = write_sorted_records(options.out, std::move(records));
   summary.records = records.size();
   std::set<std::string> keys;
@@ -242,13 +260,11 @@ MergeSummary merge_runs(const MergeOptions& options) {
     summary.errors += r.error.empty() ? 0 : 1;
   }
   if (const auto paths = merged_paths(parts, keys)) {
-    analysis::write_file_atomic(options.out / "paths.jsonl", *paths);
-  } else if (fs::exists(options.out / "paths.jsonl")) {
-    fs::remove(options.out / "paths.jsonl");  // not every part saved paths: a stale file would mislead
-  }
+    core::write_file_atomic(out.paths(), *paths);
+  }  // else: not every part saved paths, and out.clear() removed any earlier paths.jsonl
 
   const Part& ref = parts.front();
-  const Experiment e = parse_experiment(ref.manifest.at("experiment"), ref.dir / "manifest.json");
+  const Experiment e = parse_experiment(ref.manifest.at("experiment"), RunDirectory(ref.dir).manifest());
   json manifest = ref.manifest;  // experiment, versions, git, source of the run
   json listed = json::array();
   double seconds = 0.0;
@@ -272,10 +288,11 @@ MergeSummary merge_runs(const MergeOptions& options) {
   manifest["skipped"] = skipped;
   manifest["seconds"] = seconds;  // the sum of the parts' wall times, not the elapsed time
   manifest["merge"] = {{"shard_count", n}, {"config_hash", ref.config_hash}, {"parts", listed}, {"missing", missing}};
-  write_manifest(options.out, manifest);
+  out.write_manifest(manifest);
 
-  summary.tables_markdown = analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty),
-                                                   e.seed, summary.missing.size());
+  summary.tables_markdown =
+      analysis::write_tables(options.out, records, analysis::parse_failure_penalty(e.failure_penalty), e.seed,
+                             summary.missing.size(), parameters_footer(manifest.value("planners", json())));
   return summary;
 }
 

@@ -41,3 +41,16 @@ foreach(module torch ompl)
     target_compile_definitions(test_startup PRIVATE URABENCH_${upper}_MODULE="$<TARGET_FILE:urabench_${module}_module>")
   endif()
 endforeach()
+
+urabench_test(test_run_dir
+  SOURCES run_directory_test.cpp
+  DEPS urabench::analysis urabench::planners urabench::replanning)
+add_dependencies(test_run_dir urabench)
+target_compile_definitions(test_run_dir PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
+
+# The soak test (issue 20): concurrent runs, a SIGKILL storm and a full disk; a few tens of seconds.
+urabench_test(test_soak
+  SOURCES soak_test.cpp
+  DEPS urabench::analysis)
+add_dependencies(test_soak urabench)
+target_compile_definitions(test_soak PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
