@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
-exec build/release/harness/urabench run --config "${1:-experiments/paper.toml}" --out "${2:-runs/paper}"
+exec build/release/harness/urabench run --config "${1:-experiments/paper.toml}" --out "${2:-runs/paper}" --overwrite
