@@ -21,6 +21,7 @@ option(URABENCH_FUZZ "Build the libFuzzer targets under fuzz/ (clang; the `fuzz`
 include(cmake/Warnings.cmake)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(JPEG REQUIRED)  # libjpeg itself: its warnings (truncated or corrupt data) are errors to us
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)

@@ -12,6 +12,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_file.hpp"
+#include "urabench/core/input_file.hpp"
 #include "urabench/core/npy.hpp"
 
 namespace urabench::core {
@@ -23,29 +25,8 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
-// OpenCV refuses to decode images above this many pixels (its default, 2^30, unless overridden).
-std::string opencv_pixel_limit() {
-  const char* v = std::getenv("OPENCV_IO_MAX_IMAGE_PIXELS");
-  return v != nullptr ? std::string(v) : std::string("2^30");
-}
-
 cv::Mat read_image(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: no such file", path.string()));
-  require_image_signature(path);
-  cv::Mat m;
-  try {
-    m = cv::imread(path.string(), cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
-  } catch (const cv::Exception& e) {
-    if (e.err.find("CV_IO_MAX_IMAGE_PIXELS") != std::string::npos) {
-      throw InputError(fmt::format("{}: image too large: its header declares more pixels than OpenCV's limit of {} "
-                                   "(raise it with the environment variable OPENCV_IO_MAX_IMAGE_PIXELS)",
-                                   path.string(), opencv_pixel_limit()));
-    }
-    throw InputError(fmt::format("{}: cannot decode image ({})", path.string(), e.err));
-  }
-  if (m.empty()) throw InputError(fmt::format("{}: cannot decode image (unreadable, truncated or unsupported format)", path.string()));
-  if (m.rows == 0 || m.cols == 0) throw InputError(fmt::format("{}: image has zero size", path.string()));
-  return m;
+  return read_image_file(path, cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
 }
 
 // Reduces a 3/4-channel image whose colour channels are equal to one channel.
@@ -90,7 +71,7 @@ void validate_probabilities(const ProbabilityGrid& g, const std::string& what) {
 // HDR, PxM, ... decoders; GDCM aborts the process on some malformed files. Only PNG, JPEG and TIFF
 // reach OpenCV.
 void require_image_signature(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in = open_input_file(path);
   std::array<unsigned char, 8> b{};
   in.read(reinterpret_cast<char*>(b.data()), b.size());
   const auto n = static_cast<std::size_t>(in.gcount());

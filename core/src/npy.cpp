@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/input_file.hpp"
 
 namespace urabench::core {
 namespace {
@@ -166,10 +167,7 @@ NpyArray parse_npy(const std::string& bytes, const std::string& what) {
 }
 
 NpyArray read_npy(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open file", path.string()));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_npy(bytes, path.string());
+  return parse_npy(read_input_file(path), path.string());
 }
 
 void write_npy(const std::filesystem::path& path, const Grid<float>& grid) {

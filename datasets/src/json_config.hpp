@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/param_range.hpp"
 
 namespace urabench::datasets::detail {
 
@@ -24,18 +25,12 @@ inline void require_known_keys(const nlohmann::json& config, const std::vector<s
   }
 }
 
-inline void read_number(const nlohmann::json& config, const std::string& key, double& value, const std::string& what) {
+// A number within its declared range (core::read_in_range: integers never wrap, reals are finite).
+template <class T>
+void read_number(const nlohmann::json& config, const std::string& key, T& value, const core::ParamRange<T>& range,
+                 const std::string& what) {
   if (!config.contains(key)) return;
-  const auto& v = config.at(key);
-  if (!v.is_number()) throw core::InputError(fmt::format("{}: '{}' expected a number, got {}", what, key, v.dump()));
-  value = v.get<double>();
-}
-
-inline void read_int(const nlohmann::json& config, const std::string& key, int& value, const std::string& what) {
-  if (!config.contains(key)) return;
-  const auto& v = config.at(key);
-  if (!v.is_number_integer()) throw core::InputError(fmt::format("{}: '{}' expected an integer, got {}", what, key, v.dump()));
-  value = v.get<int>();
+  value = core::read_in_range(config.at(key), range, fmt::format("{}: '{}'", what, key));
 }
 
 inline void read_string(const nlohmann::json& config, const std::string& key, std::string& value, const std::string& what) {

@@ -10,6 +10,7 @@
 
 #include "random.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_file.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/datasets/components.hpp"
 #include "urabench/datasets/scene.hpp"
@@ -17,10 +18,7 @@
 namespace urabench::datasets {
 
 std::vector<Keypoint> detect_keypoint_discs(const std::filesystem::path& image, int min_area) {
-  if (!std::filesystem::exists(image)) throw core::InputError(fmt::format("{}: no such file", image.string()));
-  core::require_image_signature(image);
-  const cv::Mat grey = cv::imread(image.string(), cv::IMREAD_GRAYSCALE);
-  if (grey.empty()) throw core::InputError(fmt::format("{}: cannot decode image", image.string()));
+  const cv::Mat grey = core::read_image_file(image, cv::IMREAD_GRAYSCALE);
   // >= 128 as for masks: it drops the JPEG ringing around each disc.
   cv::Mat binary, labels, stats, centroids;
   cv::threshold(grey, binary, 127, 255, cv::THRESH_BINARY);

@@ -3,12 +3,11 @@
 
 #include <fmt/format.h>
 
-#include <array>
 #include <cmath>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_file.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/datasets/synthetic.hpp"
 
@@ -16,43 +15,6 @@ namespace urabench::datasets {
 namespace {
 
 namespace fs = std::filesystem;
-
-int be16(const unsigned char* p) { return (p[0] << 8) | p[1]; }
-int be32(const unsigned char* p) {
-  return static_cast<int>((static_cast<unsigned>(p[0]) << 24) | (p[1] << 16) | (p[2] << 8) | p[3]);
-}
-
-// PNG: the IHDR chunk follows the 8-byte signature.
-std::optional<std::pair<int, int>> png_dimensions(std::ifstream& in) {
-  std::array<unsigned char, 24> h{};
-  if (!in.read(reinterpret_cast<char*>(h.data()), h.size())) return std::nullopt;
-  if (h[0] != 0x89 || h[1] != 'P' || h[2] != 'N' || h[3] != 'G' || h[12] != 'I' || h[13] != 'H') return std::nullopt;
-  return std::pair{be32(&h[16]), be32(&h[20])};
-}
-
-// JPEG: walk the marker segments to the first start-of-frame (SOF0..SOF15 except DHT/JPG/DAC).
-std::optional<std::pair<int, int>> jpeg_dimensions(std::ifstream& in) {
-  std::array<unsigned char, 2> soi{};
-  if (!in.read(reinterpret_cast<char*>(soi.data()), 2) || soi[0] != 0xFF || soi[1] != 0xD8) return std::nullopt;
-  for (int segments = 0; segments < 4096; ++segments) {
-    int c = in.get();
-    while (c == 0xFF) c = in.get();  // fill bytes
-    if (c == EOF) return std::nullopt;
-    const int marker = c;
-    if (marker == 0xD8 || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length
-    std::array<unsigned char, 2> len{};
-    if (!in.read(reinterpret_cast<char*>(len.data()), 2)) return std::nullopt;
-    const int length = be16(len.data());
-    if (length < 2) return std::nullopt;
-    if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
-      std::array<unsigned char, 5> sof{};
-      if (!in.read(reinterpret_cast<char*>(sof.data()), 5)) return std::nullopt;
-      return std::pair{be16(&sof[3]), be16(&sof[1])};
-    }
-    in.seekg(length - 2, std::ios::cur);
-  }
-  return std::nullopt;
-}
 
 const fs::path& require_image(const ImageRecord& r) {
   if (!r.image) throw core::InputError(fmt::format("{}/{}/{}: no image (label-only entry)", r.dataset, r.split, r.stem));
@@ -64,28 +26,21 @@ bool is_embedded_synthetic(const ImageRecord& r) { return r.dataset == "syntheti
 }  // namespace
 
 std::pair<int, int> image_dimensions(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::InputError(fmt::format("{}: no such file", path.string()));
-  if (auto d = png_dimensions(in); d && d->first > 0 && d->second > 0) return *d;
-  in.clear();
-  in.seekg(0);
-  if (auto d = jpeg_dimensions(in); d && d->first > 0 && d->second > 0) return *d;
-  core::require_image_signature(path);
-  const cv::Mat m = cv::imread(path.string(), cv::IMREAD_UNCHANGED);  // TIFF and the rest: decode
-  if (m.empty()) throw core::InputError(fmt::format("{}: cannot decode image", path.string()));
-  return {m.cols, m.rows};
+  // From the header alone (no decode), with the checks of the image reader.
+  const core::ImageHeader h = core::read_image_header(path);
+  const std::uint64_t limit = core::max_image_pixels();
+  if (h.width == 0 || h.height == 0 || h.width > limit || h.height > limit / h.width) {
+    throw core::InputError(fmt::format("{}: unusable image size {}x{} in its header (the limit is {} pixels)",
+                                       path.string(), h.width, h.height, limit));
+  }
+  return {static_cast<int>(h.width), static_cast<int>(h.height)};
 }
 
 cv::Mat load_image(const ImageRecord& record) {
   if (is_embedded_synthetic(record)) {
     return generate_scene(synthetic_seed(record.stem), kSyntheticSceneSide, kSyntheticSceneSide).rgb;
   }
-  const fs::path& path = require_image(record);
-  if (!fs::exists(path)) throw core::InputError(fmt::format("{}: no such file", path.string()));
-  core::require_image_signature(path);
-  cv::Mat m = cv::imread(path.string(), cv::IMREAD_COLOR);
-  if (m.empty()) throw core::InputError(fmt::format("{}: cannot decode image", path.string()));
-  return m;
+  return core::read_image_file(require_image(record), cv::IMREAD_COLOR);
 }
 
 core::BinaryGrid load_label(const ImageRecord& record) {

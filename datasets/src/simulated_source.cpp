@@ -146,29 +146,17 @@ PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
                                       "noise", "noise_scale", "calibration_passes"},
                              what);
   PerceptionErrorModel m;
-  detail::read_number(config, "recall", m.recall, what);
-  detail::read_number(config, "iou", m.iou, what);
-  detail::read_number(config, "thin_fraction", m.thin_fraction, what);
-  detail::read_number(config, "miss_radius", m.miss_radius, what);
-  detail::read_number(config, "false_radius", m.false_radius, what);
-  detail::read_number(config, "boundary_blur", m.boundary_blur, what);
-  detail::read_number(config, "confidence", m.confidence, what);
-  detail::read_number(config, "noise", m.noise, what);
-  detail::read_number(config, "noise_scale", m.noise_scale, what);
-  detail::read_int(config, "calibration_passes", m.calibration_passes, what);
-  const auto require = [&](bool ok, const char* key, const char* range) {
-    if (!ok) throw core::InputError(fmt::format("{}: '{}' must be {}", what, key, range));
-  };
-  require(m.recall >= 0.0 && m.recall <= 1.0, "recall", "in [0, 1]");
-  require(m.iou >= 0.0 && m.iou <= 1.0, "iou", "in [0, 1]");
-  require(m.thin_fraction >= 0.0 && m.thin_fraction <= 1.0, "thin_fraction", "in [0, 1]");
-  require(m.miss_radius > 0.0 && m.miss_radius <= 1000.0, "miss_radius", "in (0, 1000] cells");
-  require(m.false_radius > 0.0 && m.false_radius <= 1000.0, "false_radius", "in (0, 1000] cells");
-  require(m.boundary_blur >= 0.0 && m.boundary_blur <= 1000.0, "boundary_blur", "in [0, 1000] cells");
-  require(m.confidence > 0.0 && m.confidence <= 0.5, "confidence", "in (0, 0.5]");
-  require(m.noise >= 0.0 && m.noise <= 1.0, "noise", "in [0, 1]");
-  require(m.noise_scale >= 0.0 && m.noise_scale <= 1000.0, "noise_scale", "in [0, 1000] cells");
-  require(m.calibration_passes >= 0 && m.calibration_passes <= 20, "calibration_passes", "in 0..20");
+  // Radii and scales in cells; calibration_passes bounds a loop over the whole image.
+  detail::read_number(config, "recall", m.recall, core::closed(0.0, 1.0), what);
+  detail::read_number(config, "iou", m.iou, core::closed(0.0, 1.0), what);
+  detail::read_number(config, "thin_fraction", m.thin_fraction, core::closed(0.0, 1.0), what);
+  detail::read_number(config, "miss_radius", m.miss_radius, core::above(0.0, 1000.0), what);
+  detail::read_number(config, "false_radius", m.false_radius, core::above(0.0, 1000.0), what);
+  detail::read_number(config, "boundary_blur", m.boundary_blur, core::closed(0.0, 1000.0), what);
+  detail::read_number(config, "confidence", m.confidence, core::above(0.0, 0.5), what);
+  detail::read_number(config, "noise", m.noise, core::closed(0.0, 1.0), what);
+  detail::read_number(config, "noise_scale", m.noise_scale, core::closed(0.0, 1000.0), what);
+  detail::read_number(config, "calibration_passes", m.calibration_passes, core::closed(0, 20), what);
   return m;
 }
 

@@ -10,6 +10,7 @@
 
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/param_range.hpp"
 #include "urabench/datasets/movingai.hpp"
 
 namespace urabench::harness {
@@ -130,9 +131,14 @@ Experiment parse_experiment(const json& j, const std::filesystem::path& file) {
   e.as_json = j;
   e.name = get<std::string>(j, "name", file.stem().string(), where);
   e.description = get<std::string>(j, "description", "", where);
-  const auto seed = get<std::int64_t>(j, "seed", 1, where);
-  if (seed < 0) throw InputError(where + ": 'seed' must be >= 0");
-  e.seed = static_cast<std::uint64_t>(seed);
+  // The whole of 0..2^64-1 (JSON can write seeds above 2^63; TOML cannot); a negative or
+  // fractional seed is refused, never wrapped.
+  if (j.contains("seed")) {
+    if (!j.at("seed").is_number_integer()) {
+      throw InputError(fmt::format("{}: key 'seed' has the wrong type ({})", where, j.at("seed").dump()));
+    }
+    e.seed = core::read_in_range(j.at("seed"), core::ParamRange<std::uint64_t>{}, where + ": 'seed'");
+  }
   e.grid = get<int>(j, "grid", 600, where);
   if (e.grid < 8 || e.grid > 20000) throw InputError(fmt::format("{}: 'grid' = {} must be in 8..20000", where, e.grid));
   if (j.contains("data_root")) e.data_root = get<std::string>(j, "data_root", "", where);

@@ -17,7 +17,11 @@ namespace {
 replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
   replanning::SimulationOptions o;
   planners::ParamReader reader(j, "simulation");
-  reader.read("sensor_radius", o.sensor_radius).read("sensor_rays", o.sensor_rays).read("max_steps", o.max_steps);
+  // Each bounds a loop: the cells a ray walks, the rays cast at every step, the robot's moves (0: the
+  // default of 10 * (width + height)). 20000 is the largest grid side; the paper casts 500 rays.
+  reader.read("sensor_radius", o.sensor_radius, core::closed(0, 20000))
+      .read("sensor_rays", o.sensor_rays, core::closed(1, 100'000))
+      .read("max_steps", o.max_steps, core::closed<std::uint64_t>(0, 100'000'000));
   reader.finish();
   return o;
 }

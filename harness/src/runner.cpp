@@ -59,9 +59,14 @@ struct Case {
 std::pair<int, int> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   int i = -1, n = -1;
+  // Each side must be all digits: "0/1x", "0/ 1" or "+0/1" are refused, not read as 0/1.
+  const auto whole = [](const char* begin, const char* end, int& out) {
+    const auto [p, ec] = std::from_chars(begin, end, out);
+    if (ec != std::errc() || p != end || begin == end) out = -1;
+  };
   if (slash != std::string::npos) {
-    std::from_chars(text.data(), text.data() + slash, i);
-    std::from_chars(text.data() + slash + 1, text.data() + text.size(), n);
+    whole(text.data(), text.data() + slash, i);
+    whole(text.data() + slash + 1, text.data() + text.size(), n);
   }
   if (n < 1 || i < 0 || i >= n) throw InputError(fmt::format("--shard '{}': expected i/N with 0 <= i < N", text));
   return {i, n};

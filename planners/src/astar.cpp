@@ -29,7 +29,9 @@ AStarParams AStarParams::with(const nlohmann::json& overrides, const std::string
   AStarParams p = *this;
   std::string heuristic_name = search::to_string(p.heuristic);
   ParamReader reader(overrides, planner);
-  reader.read("threshold", p.threshold).read("heuristic", heuristic_name).read("weight", p.weight)
+  reader.read("threshold", p.threshold, core::closed(0.0f, 1.0f))
+      .read("heuristic", heuristic_name)
+      .read("weight", p.weight, core::closed(1.0, 1e9))
       .read("corner_cutting", p.corner_cutting);
   reader.finish();
   try {
@@ -37,8 +39,6 @@ AStarParams AStarParams::with(const nlohmann::json& overrides, const std::string
   } catch (const core::InputError& e) {
     throw core::InputError(planner + ": " + e.what());
   }
-  if (!(p.threshold >= 0.0f && p.threshold <= 1.0f)) throw core::InputError(planner + ": threshold must be in [0, 1]");
-  if (!(p.weight >= 1.0) || !std::isfinite(p.weight)) throw core::InputError(planner + ": weight must be >= 1");
   return p;
 }
 

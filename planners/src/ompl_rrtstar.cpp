@@ -135,14 +135,13 @@ nlohmann::json OmplRrtStarParams::to_json() const {
 OmplRrtStarParams OmplRrtStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
   OmplRrtStarParams p = *this;
   ParamReader reader(overrides, planner);
-  reader.read("threshold", p.threshold).read("range", p.range).read("iterations", p.iterations)
-      .read("goal_bias", p.goal_bias).read("rewire_factor", p.rewire_factor);
+  // iterations: the sampling loop's trip count, bounded up front as for rrtstar.
+  reader.read("threshold", p.threshold, core::closed(0.0f, 1.0f))
+      .read("range", p.range, core::above(0.0, 1e6))
+      .read("iterations", p.iterations, core::closed<std::uint32_t>(0, 100'000'000))
+      .read("goal_bias", p.goal_bias, core::closed(0.0, 1.0))
+      .read("rewire_factor", p.rewire_factor, core::closed(1.0, 1e6));
   reader.finish();
-  const auto fail = [&](const char* what) { throw core::InputError(planner + ": " + what); };
-  if (!(p.threshold >= 0.0f && p.threshold <= 1.0f)) fail("threshold must be in [0, 1]");
-  if (!(p.range > 0.0) || !std::isfinite(p.range)) fail("range must be > 0");
-  if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0)) fail("goal_bias must be in [0, 1]");
-  if (!(p.rewire_factor >= 1.0) || !std::isfinite(p.rewire_factor)) fail("rewire_factor must be >= 1");
   return p;
 }
 

@@ -23,15 +23,14 @@ nlohmann::json RrtStarParams::to_json() const {
 RrtStarParams RrtStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
   RrtStarParams p = *this;
   ParamReader reader(overrides, planner);
-  reader.read("threshold", p.threshold).read("step_size", p.step_size).read("radius", p.radius)
-      .read("iterations", p.iterations).read("goal_bias", p.goal_bias);
+  // iterations: the sampling loop's trip count, bounded up front.
+  reader.read("threshold", p.threshold, core::closed(0.0f, 1.0f))
+      .read("step_size", p.step_size, core::closed(1.0, 1e6))
+      .read("radius", p.radius, core::closed(1.0, 1e6))
+      .read("iterations", p.iterations, core::closed<std::uint32_t>(0, 100'000'000))
+      .read("goal_bias", p.goal_bias, core::closed(0.0, 1.0));
   reader.finish();
-  const auto fail = [&](const char* what) { throw core::InputError(planner + ": " + what); };
-  if (!(p.threshold >= 0.0f && p.threshold <= 1.0f)) fail("threshold must be in [0, 1]");
-  if (!(p.step_size >= 1.0) || !std::isfinite(p.step_size)) fail("step_size must be >= 1 cell");
-  if (!(p.radius >= p.step_size) || !std::isfinite(p.radius)) fail("radius must be >= step_size");
-  if (!(p.goal_bias >= 0.0 && p.goal_bias <= 1.0)) fail("goal_bias must be in [0, 1]");
-  if (p.iterations > 100'000'000u) fail("iterations must be at most 100000000");
+  if (!(p.radius >= p.step_size)) throw core::InputError(planner + ": radius must be >= step_size");
   return p;
 }
 

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "urabench/core/error.hpp"
 #include "urabench/planners/params.hpp"
@@ -34,6 +35,17 @@ void ParamReader::finish() const {
       for (const auto& k : known_) known += (known.empty() ? "" : ", ") + k;
       throw core::InputError(fmt::format("{}: unknown parameter '{}' (known: {})", planner_, key, known));
     }
+  }
+}
+
+void check_ara_passes(double epsilon0, double epsilon_step, const std::string& planner) {
+  // Both are finite and in range here (the readers check them first): the quotient is finite.
+  const double passes = std::ceil((epsilon0 - 1.0) / epsilon_step) + 1.0;
+  if (passes > kMaxAraPasses) {
+    throw core::InputError(fmt::format(
+        "{}: epsilon0 = {} with epsilon_step = {} gives {:.3g} ARA* passes, more than the maximum of {} "
+        "(raise epsilon_step or lower epsilon0)",
+        planner, epsilon0, epsilon_step, passes, kMaxAraPasses));
   }
 }
 

@@ -136,17 +136,16 @@ nlohmann::json UraStarParams::to_json() const {
 UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
   UraStarParams p = *this;
   ParamReader reader(overrides, planner);
-  reader.read("alpha", p.alpha).read("epsilon0", p.epsilon0).read("epsilon_step", p.epsilon_step)
-      .read("w_p", p.w_p).read("w_d", p.w_d)
-      .read("time_budget_s", p.time_budget_s);
+  // Ranges: weights >= 0 keep step costs non-negative; 1e9 keeps eps * h and the costs far from
+  // overflow; the pass count is bounded below (check_ara_passes).
+  reader.read("alpha", p.alpha, core::closed(-1e9, 1e9))
+      .read("epsilon0", p.epsilon0, core::closed(1.0, 1e9))
+      .read("epsilon_step", p.epsilon_step, core::above(0.0, 1e9))
+      .read("w_p", p.w_p, core::closed(0.0, 1e9))
+      .read("w_d", p.w_d, core::closed(0.0, 1e9))
+      .read("time_budget_s", p.time_budget_s, core::closed(0.0, 1e9));
   reader.finish();
-  const auto fail = [&](const char* what) { throw core::InputError(planner + ": " + what); };
-  if (!std::isfinite(p.alpha)) fail("alpha must be a finite number");
-  if (!(p.epsilon0 >= 1.0) || !std::isfinite(p.epsilon0)) fail("epsilon0 must be >= 1");
-  if (!(p.epsilon_step > 0.0) || !std::isfinite(p.epsilon_step)) fail("epsilon_step must be > 0");
-  if (!(p.w_p >= 0.0) || !std::isfinite(p.w_p)) fail("w_p must be >= 0 (step costs may not be negative)");
-  if (!(p.w_d >= 0.0) || !std::isfinite(p.w_d)) fail("w_d must be >= 0 (step costs may not be negative)");
-  if (!(p.time_budget_s >= 0.0) || !std::isfinite(p.time_budget_s)) fail("time_budget_s must be >= 0");
+  check_ara_passes(p.epsilon0, p.epsilon_step, planner);
   return p;
 }
 

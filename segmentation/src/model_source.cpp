@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/param_range.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/datasets/probability_source.hpp"
 #include "urabench/datasets/scene.hpp"
@@ -38,10 +39,21 @@ class ModelSource final : public datasets::ProbabilitySource {
       }
       model_hashes_.push_back(file_hash(models_.back()));
     }
-    cache_dir_ = config.value("cache", std::string("runs/cache"));
-    tiling_.tile = config.value("tile", true);
-    tiling_.overlap = config.value("overlap", -1);
-    ensemble_ = Ensemble::load(models_, config.value("device", std::string("auto")));
+    const auto text = [&](const char* key, const char* fallback) {
+      if (!config.contains(key)) return std::string(fallback);
+      if (!config.at(key).is_string()) throw core::InputError(fmt::format("{}: '{}' must be a string", what, key));
+      return config.at(key).get<std::string>();
+    };
+    cache_dir_ = text("cache", "runs/cache");
+    if (config.contains("tile")) {
+      if (!config.at("tile").is_boolean()) throw core::InputError(what + ": 'tile' must be true or false");
+      tiling_.tile = config.at("tile").get<bool>();
+    }
+    // -1: a quarter of the tile; inference clamps it to half the tile.
+    if (config.contains("overlap")) {
+      tiling_.overlap = core::read_in_range(config.at("overlap"), core::closed(-1, 100'000), what + ": 'overlap'");
+    }
+    ensemble_ = Ensemble::load(models_, text("device", "auto"));
   }
 
   std::string name() const override { return "model"; }

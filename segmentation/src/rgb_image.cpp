@@ -7,15 +7,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_file.hpp"
 #include "urabench/core/map_io.hpp"
 
 namespace urabench::segmentation {
 
 cv::Mat load_rgb_image(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw core::InputError(fmt::format("{}: no such image file", path.string()));
-  core::require_image_signature(path);
-  const cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-  if (raw.empty()) throw core::InputError(fmt::format("{}: cannot decode image", path.string()));
+  const cv::Mat raw = core::read_image_file(path, cv::IMREAD_UNCHANGED);
   if (raw.channels() != 3 && raw.channels() != 4) {
     throw core::InputError(fmt::format("{}: expected an RGB aerial image, got {} channel(s) (grayscale?)",
                                        path.string(), raw.channels()));

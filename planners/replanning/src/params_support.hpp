@@ -16,10 +16,10 @@ inline void finish_belief(const std::string& planner, const std::string& name, B
   } catch (const core::InputError& e) {
     throw core::InputError(planner + ": " + e.what());
   }
-  if (!(spec.threshold >= 0.0f && spec.threshold <= 1.0f)) {
-    throw core::InputError(planner + ": belief_threshold must be in [0, 1]");
-  }
 }
+
+// The range of belief_threshold, shared by every replanner's reader.
+inline constexpr core::ParamRange<float> kBeliefThresholdRange = core::closed(0.0f, 1.0f);
 
 inline ReplanHeuristic::Kind finish_heuristic(const std::string& planner, const std::string& name) {
   try {

@@ -16,7 +16,7 @@ RraStarParams RraStarParams::with(const nlohmann::json& overrides, const std::st
   RraStarParams p = *this;
   std::string belief_name = to_string(p.belief.kind), heuristic_name = to_string(p.heuristic);
   planners::ParamReader reader(overrides, planner);
-  reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold).read("heuristic", heuristic_name);
+  reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold, detail::kBeliefThresholdRange).read("heuristic", heuristic_name);
   reader.finish();
   detail::finish_belief(planner, belief_name, p.belief);
   p.heuristic = detail::finish_heuristic(planner, heuristic_name);

@@ -32,30 +32,26 @@ UrdStarParams UrdStarParams::with(const nlohmann::json& overrides, const std::st
   UrdStarParams p = *this;
   std::string belief_name = to_string(p.belief.kind), heuristic_name = to_string(p.heuristic);
   planners::ParamReader reader(overrides, planner);
-  reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold)
-      .read("alpha", p.tree.alpha).read("epsilon0", p.tree.epsilon0).read("epsilon_step", p.tree.epsilon_step)
-      .read("straight_step", p.straight_step).read("diagonal_step", p.diagonal_step)
-      .read("heuristic", heuristic_name).read("u_offset", p.u_offset)
-      .read("gamma0", p.gamma0).read("gamma_period", p.gamma_period).read("gamma_divisor", p.gamma_divisor)
-      .read("gamma_increment", p.gamma_increment).read("stall_steps", p.stall_steps)
+  reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold, detail::kBeliefThresholdRange)
+      // As URA*'s; positive step terms keep every move's cost positive, which D* Lite needs.
+      .read("alpha", p.tree.alpha, core::closed(-1e9, 1e9))
+      .read("epsilon0", p.tree.epsilon0, core::closed(1.0, 1e9))
+      .read("epsilon_step", p.tree.epsilon_step, core::above(0.0, 1e9))
+      .read("straight_step", p.straight_step, core::above(0.0, 1e9))
+      .read("diagonal_step", p.diagonal_step, core::above(0.0, 1e9))
+      .read("heuristic", heuristic_name)
+      .read("u_offset", p.u_offset, core::above(0.0, 1e9))
+      .read("gamma0", p.gamma0, core::closed(0.0, 1e9))
+      .read("gamma_period", p.gamma_period)  // any count: 0 never resets, n every n replans
+      .read("gamma_divisor", p.gamma_divisor, core::above(0.0, 1e9))
+      .read("gamma_increment", p.gamma_increment, core::closed(-1e9, 1e9))
+      .read("stall_steps", p.stall_steps)  // any count: 0 disables
       .read("detect_oscillation", p.detect_oscillation).read("bounded_reexpansion", p.bounded_reexpansion)
       .read("check_invariants", p.check_invariants);
   reader.finish();
   detail::finish_belief(planner, belief_name, p.belief);
   p.heuristic = detail::finish_heuristic(planner, heuristic_name);
-  const auto require = [&](bool ok, const char* what) {
-    if (!ok) throw core::InputError(planner + ": " + what);
-  };
-  require(std::isfinite(p.tree.alpha), "alpha must be finite");
-  require(std::isfinite(p.tree.epsilon0) && p.tree.epsilon0 >= 1.0, "epsilon0 must be >= 1");
-  require(p.tree.epsilon_step > 0.0 && std::isfinite(p.tree.epsilon_step), "epsilon_step must be > 0");
-  // Positive step terms keep every move's cost positive, which D* Lite needs.
-  require(p.straight_step > 0.0 && std::isfinite(p.straight_step), "straight_step must be > 0");
-  require(p.diagonal_step > 0.0 && std::isfinite(p.diagonal_step), "diagonal_step must be > 0");
-  require(p.gamma0 >= 0.0 && std::isfinite(p.gamma0), "gamma0 must be >= 0");
-  require(p.gamma_divisor > 0.0 && std::isfinite(p.gamma_divisor), "gamma_divisor must be > 0");
-  require(std::isfinite(p.gamma_increment), "gamma_increment must be finite");
-  require(std::isfinite(p.u_offset) && p.u_offset > 0.0, "u_offset must be > 0");
+  planners::check_ara_passes(p.tree.epsilon0, p.tree.epsilon_step, planner);
   return p;
 }
 

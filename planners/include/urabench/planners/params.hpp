@@ -7,34 +7,46 @@
 #include <nlohmann/json.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/param_range.hpp"
 
 namespace urabench::planners {
 
+// Numbers are read through core::read_in_range: integers never wrap, and a parameter read with a
+// range (declared once, at its read in the planner's `with`) is refused outside it, naming the
+// planner, the parameter, the value and the range.
 class ParamReader {
  public:
   ParamReader(const nlohmann::json& overrides, std::string planner);
 
+  // Booleans, strings, and numbers whose only bound is their type's.
   template <class T>
   ParamReader& read(const std::string& key, T& value) {
-    known_.insert(key);
-    if (!overrides_.contains(key)) return *this;
-    const auto& v = overrides_.at(key);
-    try {
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      return read(key, value, core::ParamRange<T>{});
+    } else {
+      known_.insert(key);
+      if (!overrides_.contains(key)) return *this;
+      const auto& v = overrides_.at(key);
       if constexpr (std::is_same_v<T, bool>) {
-        if (!v.is_boolean()) throw std::invalid_argument("expected true or false");
-      } else if constexpr (std::is_integral_v<T>) {
-        if (!v.is_number_integer()) throw std::invalid_argument("expected an integer");
-        if constexpr (std::is_unsigned_v<T>) {
-          if (v.get<long long>() < 0) throw std::invalid_argument("expected a non-negative integer");
-        }
-      } else if constexpr (std::is_floating_point_v<T>) {
-        if (!v.is_number()) throw std::invalid_argument("expected a number");
+        if (!v.is_boolean()) fail(key, "expected true or false", v);
       } else if constexpr (std::is_same_v<T, std::string>) {
-        if (!v.is_string()) throw std::invalid_argument("expected a string");
+        if (!v.is_string()) fail(key, "expected a string", v);
       }
       value = v.get<T>();
-    } catch (const std::exception& e) {
-      throw core::InputError(planner_ + ": parameter '" + key + "': " + e.what() + ", got " + v.dump());
+      return *this;
+    }
+  }
+
+  // A number within `range`; the default (not overridden) value is checked too, so a default
+  // outside its own declared range is caught by the first test that builds the planner.
+  template <class T>
+  ParamReader& read(const std::string& key, T& value, const core::ParamRange<T>& range) {
+    known_.insert(key);
+    const std::string where = planner_ + ": parameter '" + key + "'";
+    if (overrides_.contains(key)) {
+      value = core::read_in_range(overrides_.at(key), range, where);
+    } else {
+      core::require_in_range(value, range, where);
     }
     return *this;
   }
@@ -46,6 +58,18 @@ class ParamReader {
   nlohmann::json overrides_;
   std::string planner_;
   std::set<std::string> known_;
+
+  [[noreturn]] void fail(const std::string& key, const char* expected, const nlohmann::json& v) const {
+    throw core::InputError(planner_ + ": parameter '" + key + "': " + expected + ", got " + v.dump());
+  }
 };
+
+// The number of ARA* passes of the schedule epsilon0, epsilon0 - step, ..., 1 (URA*, URD*'s tree)
+// is at most this: it bounds the search loop up front, so that epsilon0 = 1e308 or
+// epsilon_step = 1e-300 is refused instead of running until memory runs out. The paper's schedule
+// (6.2, step 0.8) has 8 passes.
+inline constexpr double kMaxAraPasses = 1000;
+// Throws core::InputError naming the planner, both values and the pass count above kMaxAraPasses.
+void check_ara_passes(double epsilon0, double epsilon_step, const std::string& planner);
 
 }  // namespace urabench::planners
