@@ -3,17 +3,15 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <map>
 
+#include "urabench/analysis/record_schema.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/input_file.hpp"
+#include "urabench/core/param_range.hpp"
 
 namespace urabench::analysis {
 namespace {
-
-nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
-std::optional<double> opt_from(const nlohmann::json& j, const char* key) {
-  if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
-  return j.at(key).get<double>();
-}
 
 // Columns in CSV order; each knows how to print itself from a Record.
 struct Column {
@@ -78,68 +76,78 @@ const std::vector<Column>& columns() {
 
 std::string Record::key() const { return fmt::format("{}/{}/{}/{}/{}", dataset, split, image, problem, planner); }
 
+// Both directions walk record_fields() (record_schema.hpp), the one definition of the format.
 nlohmann::json to_json(const Record& r) {
-  nlohmann::json j = {{"dataset", r.dataset}, {"split", r.split}, {"image", r.image}, {"problem", r.problem},
-          {"planner", r.planner}, {"kind", r.kind}, {"params_hash", r.params_hash}, {"source", r.source},
-          {"start", {r.start_x, r.start_y}}, {"goal", {r.goal_x, r.goal_y}},
-          {"grid", {r.grid_width, r.grid_height}}, {"reached_goal", r.reached_goal},
-          {"failure", r.failure}, {"error", r.error}, {"path_length", opt(r.path_length)},
-          {"normalized_length", opt(r.normalized_length)}, {"path_accuracy", opt(r.path_accuracy)},
-          {"cost", opt(r.cost)}, {"expanded", r.expanded}, {"generated", r.generated}, {"seconds", r.seconds},
-          {"iterations", r.iterations}, {"tree_size", r.tree_size}, {"steps", r.steps}, {"replans", r.replans},
-          {"resets", r.resets}, {"initial_seconds", r.initial_seconds}, {"replan_seconds", r.replan_seconds},
-          {"worst_replan_seconds", r.worst_replan_seconds}};
-  if (r.bucket) j["bucket"] = *r.bucket;
-  if (r.optimal_length) {
-    j["optimal_length"] = *r.optimal_length;
-    j["optimal_tolerance"] = r.optimal_tolerance;
+  nlohmann::json j = nlohmann::json::object();
+  for (const RecordField& f : record_fields()) {
+    if (f.written != nullptr && !f.written(r)) continue;
+    std::visit(
+        [&](auto member) {
+          using M = decltype(member);
+          if constexpr (std::is_same_v<M, std::pair<int Record::*, int Record::*>>) {
+            j[f.key] = {r.*member.first, r.*member.second};
+          } else if constexpr (std::is_same_v<M, std::optional<double> Record::*> ||
+                               std::is_same_v<M, std::optional<int> Record::*>) {
+            j[f.key] = (r.*member).has_value() ? nlohmann::json(*(r.*member)) : nlohmann::json();
+          } else {
+            j[f.key] = r.*member;
+          }
+        },
+        f.member);
   }
-  if (!r.optimality_failure.empty()) j["optimality_failure"] = r.optimality_failure;
   return j;
 }
 
-Record record_from_json(const nlohmann::json& j) {
-  Record r;
-  try {
-    r.dataset = j.at("dataset").get<std::string>();
-    r.split = j.at("split").get<std::string>();
-    r.image = j.at("image").get<std::string>();
-    r.problem = j.at("problem").get<int>();
-    r.planner = j.at("planner").get<std::string>();
-    r.kind = j.value("kind", "static");
-    r.params_hash = j.value("params_hash", "");
-    r.source = j.value("source", "");
-    r.start_x = j.at("start").at(0).get<int>();
-    r.start_y = j.at("start").at(1).get<int>();
-    r.goal_x = j.at("goal").at(0).get<int>();
-    r.goal_y = j.at("goal").at(1).get<int>();
-    r.grid_width = j.at("grid").at(0).get<int>();
-    r.grid_height = j.at("grid").at(1).get<int>();
-    r.reached_goal = j.at("reached_goal").get<bool>();
-    r.failure = j.value("failure", "");
-    r.error = j.value("error", "");
-    r.path_length = opt_from(j, "path_length");
-    r.normalized_length = opt_from(j, "normalized_length");
-    r.path_accuracy = opt_from(j, "path_accuracy");
-    r.cost = opt_from(j, "cost");
-    r.expanded = j.value("expanded", std::uint64_t{0});
-    r.generated = j.value("generated", std::uint64_t{0});
-    r.seconds = j.value("seconds", 0.0);
-    r.iterations = j.value("iterations", std::uint64_t{0});
-    r.tree_size = j.value("tree_size", std::uint64_t{0});
-    r.steps = j.value("steps", std::uint64_t{0});
-    r.replans = j.value("replans", std::uint64_t{0});
-    r.resets = j.value("resets", std::uint64_t{0});
-    r.initial_seconds = j.value("initial_seconds", 0.0);
-    r.replan_seconds = j.value("replan_seconds", 0.0);
-    r.worst_replan_seconds = j.value("worst_replan_seconds", 0.0);
-    if (j.contains("bucket") && !j.at("bucket").is_null()) r.bucket = j.at("bucket").get<int>();
-    r.optimal_length = opt_from(j, "optimal_length");
-    r.optimal_tolerance = j.value("optimal_tolerance", 0.0);
-    r.optimality_failure = j.value("optimality_failure", "");
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(fmt::format("malformed record: {}", e.what()));
+namespace {
+
+// One JSON value into one member: types are checked (no silent conversion, no integer wrap);
+// ranges are check_record's.
+template <class T>
+T read_value(const nlohmann::json& v, const char* key) {
+  const std::string where = fmt::format("field '{}'", key);
+  if constexpr (std::is_same_v<T, std::string>) {
+    if (!v.is_string()) throw core::InputError(fmt::format("{}: expected a string, got {}", where, v.dump()));
+    return v.get<std::string>();
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (!v.is_boolean()) throw core::InputError(fmt::format("{}: expected true or false, got {}", where, v.dump()));
+    return v.get<bool>();
+  } else {
+    return core::read_in_range(v, core::ParamRange<T>{}, where);
   }
+}
+
+}  // namespace
+
+Record record_from_json(const nlohmann::json& j) {
+  if (!j.is_object()) throw core::InputError("malformed record: not a JSON object");
+  Record r;
+  for (const RecordField& f : record_fields()) {
+    if (!j.contains(f.key)) {
+      if (f.required) throw core::InputError(fmt::format("malformed record: no field '{}'", f.key));
+      continue;
+    }
+    const nlohmann::json& v = j.at(f.key);
+    std::visit(
+        [&](auto member) {
+          using M = decltype(member);
+          if constexpr (std::is_same_v<M, std::pair<int Record::*, int Record::*>>) {
+            if (!v.is_array() || v.size() != 2) {
+              throw core::InputError(fmt::format("field '{}': expected [a, b], got {}", f.key, v.dump()));
+            }
+            r.*member.first = read_value<int>(v[0], f.key);
+            r.*member.second = read_value<int>(v[1], f.key);
+          } else if constexpr (std::is_same_v<M, std::optional<double> Record::*>) {
+            if (!v.is_null()) r.*member = read_value<double>(v, f.key);
+          } else if constexpr (std::is_same_v<M, std::optional<int> Record::*>) {
+            if (!v.is_null()) r.*member = read_value<int>(v, f.key);
+          } else {
+            using T = std::remove_reference_t<decltype(r.*member)>;
+            r.*member = read_value<T>(v, f.key);
+          }
+        },
+        f.member);
+  }
+  check_record(r);
   return r;
 }
 
@@ -163,14 +171,26 @@ std::string to_csv_row(const Record& r) {
   return row;
 }
 
-std::vector<Record> read_records_jsonl(const std::string& path, bool* truncated_tail) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError(fmt::format("{}: cannot open records file", path));
+namespace {
+
+struct NumberedRecords {
+  std::vector<Record> records;
+  std::vector<std::size_t> lines;  // the line of each record, from 1
+};
+
+NumberedRecords read_numbered(const std::string& path, bool* truncated_tail) {
+  std::ifstream in;
+  try {
+    in = core::open_input_file(path, std::ios::in);
+  } catch (const core::InputError& e) {
+    throw core::InputError(fmt::format("{} (cannot open records file)", e.what()));
+  }
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) lines.push_back(line);
+  if (in.bad()) throw core::InputError(fmt::format("{}: read error", path));
   if (truncated_tail) *truncated_tail = false;
-  std::vector<Record> records;
+  NumberedRecords out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
     const auto j = nlohmann::json::parse(lines[i], nullptr, false);
@@ -182,12 +202,37 @@ std::vector<Record> read_records_jsonl(const std::string& path, bool* truncated_
       throw core::InputError(fmt::format("{}:{}: not a JSON record", path, i + 1));
     }
     try {
-      records.push_back(record_from_json(j));
+      out.records.push_back(record_from_json(j));
+      out.lines.push_back(i + 1);
     } catch (const core::InputError& e) {
       throw core::InputError(fmt::format("{}:{}: {}", path, i + 1, e.what()));
     }
   }
-  return records;
+  return out;
+}
+
+}  // namespace
+
+std::vector<Record> read_records_jsonl(const std::string& path, bool* truncated_tail) {
+  return read_numbered(path, truncated_tail).records;
+}
+
+std::vector<Record> read_records_for_tables(const std::string& path) {
+  bool truncated = false;
+  NumberedRecords in = read_numbered(path, &truncated);
+  if (in.records.empty()) {
+    throw core::InputError(fmt::format("{}: no records{} (a run that wrote nothing, or the wrong directory?)", path,
+                                       truncated ? " (only a line cut short)" : ""));
+  }
+  std::map<std::string, std::size_t> first_line;
+  for (std::size_t i = 0; i < in.records.size(); ++i) {
+    const auto [it, fresh] = first_line.emplace(in.records[i].key(), in.lines[i]);
+    if (!fresh) {
+      throw core::InputError(fmt::format("{}:{}: duplicate record for {} (first on line {}); a record counts once",
+                                         path, in.lines[i], in.records[i].key(), it->second));
+    }
+  }
+  return std::move(in.records);
 }
 
 }  // namespace urabench::analysis

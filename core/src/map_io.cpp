@@ -206,6 +206,19 @@ void require_same_aspect(int width_a, int height_a, int width_b, int height_b, c
   }
 }
 
+void require_grid_frame(int image_width, int image_height, int grid_width, int grid_height, const std::string& what) {
+  const double expected_height = static_cast<double>(grid_width) * image_height / image_width;
+  const double expected_width = static_cast<double>(grid_height) * image_width / image_height;
+  const auto near = [](double value, double expected) { return std::abs(value - expected) <= std::max(1.0, 0.01 * expected); };
+  if (near(grid_height, expected_height) || near(grid_width, expected_width)) return;
+  const double distortion = (static_cast<double>(grid_width) / grid_height) / (static_cast<double>(image_width) / image_height);
+  throw InputError(fmt::format("{}: the planning grid {}x{} has another aspect ratio than the image ({}x{}); resampling "
+                               "would distort the map {:.3g}:1 (coordinates are cells of the grid, which must keep the "
+                               "image's shape)",
+                               what, grid_width, grid_height, image_width, image_height,
+                               distortion >= 1.0 ? distortion : 1.0 / distortion));
+}
+
 void write_probability_png16(const std::filesystem::path& path, const ProbabilityGrid& grid) {
   cv::Mat m;
   to_mat(grid).convertTo(m, CV_16U, 65535.0);

@@ -10,14 +10,14 @@
 #include <regex>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/input_file.hpp"
 #include "urabench/datasets/components.hpp"
 #include "urabench/datasets/scene.hpp"
 
 namespace urabench::datasets {
 
 std::vector<AuthorsPoint> read_authors_points(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError(fmt::format("{}: no such file", path.string()));
+  std::ifstream in = core::open_input_file(path, std::ios::in);
   static const std::regex row(
       R"re(^\s*sample_pred_(\d+)\.png\s+"\(\s*(-?\d+)\s*,\s*(-?\d+)\s*\)"\s+"\(\s*(-?\d+)\s*,\s*(-?\d+)\s*\)"\s*$)re");
   std::vector<AuthorsPoint> out;

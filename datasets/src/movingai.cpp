@@ -11,6 +11,7 @@
 #include <set>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/input_file.hpp"
 
 namespace urabench::datasets::movingai {
 namespace {
@@ -22,12 +23,12 @@ constexpr int kMaxSide = 1 << 16;  // larger than any published map; keeps W * H
 
 // Reads every line of a file, without its line end ("\n" or "\r\n").
 std::vector<std::string> read_lines(const fs::path& file, const char* what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) {
-    throw InputError(fmt::format("{}: {} not found or not a regular file", file.string(), what));
+  std::ifstream in;
+  try {
+    in = core::open_input_file(file);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{} ({})", e.what(), what));
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open {}", file.string(), what));
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) {

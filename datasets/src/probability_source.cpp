@@ -70,6 +70,7 @@ class FilesSource final : public ProbabilitySource {
   std::string name() const override { return "files"; }
   nlohmann::json parameters() const override { return {{"dir", dir_.string()}}; }
   SceneMaps load(const ImageRecord& image, int w, int h, std::uint64_t) const override {
+    require_grid_frame(image, w, h);
     const fs::path file = find(image.stem);
     const core::ProbabilityGrid full = core::load_probability_map(file);
     SceneMaps maps;

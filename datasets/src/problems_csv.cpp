@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/input_file.hpp"
 #include "urabench/datasets/problems.hpp"
 
 namespace urabench::datasets {
@@ -100,8 +101,7 @@ Problem parse_row(const RowReader& row) {
 }  // namespace
 
 std::vector<Problem> read_problems_csv(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError(fmt::format("{}: no such file", path.string()));
+  std::ifstream in = core::open_input_file(path, std::ios::in);  // names a directory, a loop, no permission
   std::string line;
   if (!std::getline(in, line)) throw core::InputError(fmt::format("{}:1: empty file (expected a header)", path.string()));
   std::map<std::string, std::size_t> index;

@@ -63,10 +63,23 @@ std::pair<int, int> native_size(const ImageRecord& record) {
 std::pair<int, int> planning_grid_size(const ImageRecord& record, int side) {
   if (side < 2 || side > 20000) throw core::InputError(fmt::format("grid side {}: expected 2..20000 cells", side));
   const auto [w, h] = native_size(record);
-  return {side, std::max(1, static_cast<int>(std::lround(static_cast<double>(side) * h / w)))};
+  const double height = std::max(1.0, std::round(static_cast<double>(side) * h / w));
+  if (height > 20000) {
+    throw core::InputError(fmt::format("{}/{}/{}: a {}-cell-wide grid on its {}x{} image would be {} cells high (at most "
+                                       "20000); use a smaller grid",
+                                       record.dataset, record.split, record.stem, side, w, h, height));
+  }
+  return {side, static_cast<int>(height)};
+}
+
+void require_grid_frame(const ImageRecord& record, int grid_width, int grid_height) {
+  const auto [w, h] = native_size(record);
+  core::require_grid_frame(w, h, grid_width, grid_height,
+                           fmt::format("{}/{}/{}", record.dataset, record.split, record.stem));
 }
 
 core::BinaryGrid load_ground_truth(const ImageRecord& record, int grid_width, int grid_height) {
+  require_grid_frame(record, grid_width, grid_height);
   const core::BinaryGrid label = load_label(record);
   if (record.image) {
     const auto [iw, ih] = image_dimensions(*record.image);

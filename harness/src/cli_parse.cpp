@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cstdint>
 
 #include "urabench/core/error.hpp"
 
@@ -24,6 +25,16 @@ core::Cell parse_cell(const std::string& text, const std::string& option) {
     throw core::InputError(fmt::format("{}: expected X,Y (two integers), got '{}'", option, text));
   }
   return c;
+}
+
+std::string check_seed_text(const std::string& text) {
+  std::uint64_t v = 0;
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits || ec != std::errc() || p != text.data() + text.size()) {
+    return fmt::format("'{}': expected a seed in 0..18446744073709551615", text);
+  }
+  return {};
 }
 
 }  // namespace urabench::harness

@@ -10,6 +10,7 @@
 
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/input_file.hpp"
 #include "urabench/core/param_range.hpp"
 #include "urabench/datasets/movingai.hpp"
 
@@ -111,12 +112,17 @@ DatasetSpec parse_dataset(const json& d, const std::filesystem::path& file, cons
 }  // namespace
 
 std::filesystem::path resolve_project_path(const std::filesystem::path& p, const std::filesystem::path& experiment_file) {
-  if (p.is_absolute() || std::filesystem::exists(p)) return p;
+  // Non-throwing: a symbolic-link loop counts as present, so that its reader names it.
+  const auto present = [](const std::filesystem::path& q) {
+    std::error_code ec;
+    return std::filesystem::exists(q, ec) || ec == std::errc::too_many_symbolic_link_levels;
+  };
+  if (p.is_absolute() || present(p)) return p;
   const auto from_root = experiment_file.parent_path().parent_path() / p;
-  if (std::filesystem::exists(from_root)) return from_root;
+  if (present(from_root)) return from_root;
 #ifdef URABENCH_SOURCE_DIR
   const auto from_source = std::filesystem::path(URABENCH_SOURCE_DIR) / p;
-  if (std::filesystem::exists(from_source)) return from_source;
+  if (present(from_source)) return from_source;
 #endif
   return p;
 }
@@ -171,10 +177,14 @@ Experiment parse_experiment(const json& j, const std::filesystem::path& file) {
 }
 
 Experiment load_experiment(const std::filesystem::path& file) {
-  if (!std::filesystem::exists(file)) throw InputError(fmt::format("{}: no such experiment file", file.string()));
+  try {
+    core::require_readable_file(file);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{} (the experiment file)", e.what()));
+  }
   json j;
   if (file.extension() == ".json") {
-    std::ifstream in(file);
+    std::ifstream in = core::open_input_file(file, std::ios::in);
     j = json::parse(in, nullptr, false);
     if (j.is_discarded()) throw InputError(fmt::format("{}: not valid JSON", file.string()));
   } else {

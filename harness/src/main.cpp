@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 
 #include "urabench/core/error.hpp"
 #include "urabench/harness/commands.hpp"
@@ -40,6 +41,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const urabench::core::InputError& e) {
     fmt::print(stderr, "urabench: error: {}\n", e.what());
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the file system refuses (a symbolic-link loop, no permission) is
+    // bad input, not a bug; the message names the path. Readers name most of these themselves.
+    fmt::print(stderr, "urabench: error: {}: {}\n", e.path1().string(), e.code().message());
     return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "urabench: internal error: {}\n", e.what());

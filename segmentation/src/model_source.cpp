@@ -5,8 +5,8 @@
 #include <mutex>
 
 #include "urabench/core/error.hpp"
-#include "urabench/core/param_range.hpp"
 #include "urabench/core/map_io.hpp"
+#include "urabench/core/param_range.hpp"
 #include "urabench/datasets/probability_source.hpp"
 #include "urabench/datasets/scene.hpp"
 #include "urabench/segmentation/ensemble.hpp"
@@ -68,6 +68,7 @@ class ModelSource final : public datasets::ProbabilitySource {
     if (!image.image) {
       throw core::InputError(fmt::format("{}/{}: no image file, so the model cannot predict it", image.dataset, image.stem));
     }
+    datasets::require_grid_frame(image, grid_width, grid_height);
     const std::string image_hash = file_hash(*image.image);
     const PredictionCache cache(cache_dir_);
     std::vector<core::ProbabilityGrid> members;

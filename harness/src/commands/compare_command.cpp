@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/input_file.hpp"
 #include "urabench/harness/commands.hpp"
 
 namespace urabench::harness {
@@ -45,17 +46,40 @@ double to_ns(double t, const std::string& unit, const std::string& file) {
   throw core::InputError(fmt::format("{}: unknown time_unit '{}'", file, unit));
 }
 
+// Every field the comparison reads, typed: a NaN or a string time is named, not an internal error.
+void check_entry(const nlohmann::json& b, const std::string& file) {
+  if (!b.is_object() || !b.contains("name") || !b.contains("cpu_time") || !b.contains("time_unit")) {
+    throw core::InputError(fmt::format("{}: a benchmark entry lacks name, cpu_time or time_unit", file));
+  }
+  if (!b["name"].is_string()) throw core::InputError(fmt::format("{}: a benchmark name is not a string ({})", file, b["name"].dump()));
+  const std::string name = b["name"].get<std::string>();
+  for (const char* key : {"run_name", "run_type", "aggregate_name", "time_unit", "error_message"}) {
+    if (b.contains(key) && !b[key].is_string()) {
+      throw core::InputError(fmt::format("{}: benchmark {}: '{}' is not a string ({})", file, name, key, b[key].dump()));
+    }
+  }
+  if (b.contains("error_occurred") && !b["error_occurred"].is_boolean()) {
+    throw core::InputError(fmt::format("{}: benchmark {}: 'error_occurred' is not true or false", file, name));
+  }
+  // A median aggregate or an iteration row is timed; "cv" (and other) aggregates may hold NaN.
+  const bool timed = b.value("run_type", std::string("iteration")) != "aggregate" ||
+                     b.value("aggregate_name", std::string()) == "median";
+  const auto& t = b["cpu_time"];
+  if (timed && (!t.is_number() || !std::isfinite(t.get<double>()) || t.get<double>() < 0.0)) {
+    throw core::InputError(fmt::format("{}: benchmark {}: cpu_time must be a finite number >= 0, got {}", file, name,
+                                       t.is_null() ? std::string("NaN or inf") : t.dump()));
+  }
+}
+
 // run_name -> median CPU time and the counters of that row.
 std::map<std::string, Run> read_runs(const std::string& file, const std::set<std::string>& counter_names) {
-  std::ifstream in(file);
-  if (!in) throw core::InputError(fmt::format("cannot read benchmark results '{}'", file));
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = core::read_input_file(file);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw core::InputError(fmt::format("{}: empty file", file));
   // Google Benchmark writes NaN / inf (a "cv" aggregate of a zero counter), which JSON lacks.
   static const std::regex non_finite(R"(:\s*-?(NaN|nan|inf|Infinity)\b)");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(std::regex_replace(text.str(), non_finite, ": null"));
+    j = nlohmann::json::parse(std::regex_replace(text, non_finite, ": null"));
   } catch (const nlohmann::json::exception& e) {
     throw core::InputError(fmt::format("{}: not JSON ({})", file, e.what()));
   }
@@ -65,9 +89,7 @@ std::map<std::string, Run> read_runs(const std::string& file, const std::set<std
   std::map<std::string, std::vector<const nlohmann::json*>> iterations;
   std::map<std::string, const nlohmann::json*> medians;
   for (const auto& b : j["benchmarks"]) {
-    if (!b.contains("name") || !b.contains("cpu_time") || !b.contains("time_unit")) {
-      throw core::InputError(fmt::format("{}: a benchmark entry lacks name, cpu_time or time_unit", file));
-    }
+    check_entry(b, file);
     if (b.value("error_occurred", false)) {
       throw core::InputError(fmt::format("{}: benchmark {} failed: {}", file, b["name"].get<std::string>(),
                                          b.value("error_message", std::string{})));
@@ -124,8 +146,25 @@ int compare(const CompareOptions& o) {
                                        ref_b == base.end() || ref_b->second.cpu_ns <= 0 ? o.baseline : o.current));
   }
   std::optional<std::regex> filter;
-  if (!o.filter.empty()) filter.emplace(o.filter);
+  if (!o.filter.empty()) {
+    try {
+      filter.emplace(o.filter);
+    } catch (const std::regex_error& e) {
+      throw core::InputError(fmt::format("--filter '{}': not a valid regular expression ({})", o.filter, e.what()));
+    }
+    // A filter that selects nothing would check nothing and pass: a typo must not pass the gate.
+    const bool any = std::any_of(base.begin(), base.end(), [&](const auto& kv) {
+      return kv.first != o.reference && std::regex_search(kv.first, *filter);
+    });
+    if (!any) {
+      throw core::InputError(fmt::format("--filter '{}' matches no benchmark of {} (besides the reference)", o.filter,
+                                         o.baseline));
+    }
+  }
   int failures = 0;
+  if (std::none_of(base.begin(), base.end(), [&](const auto& kv) { return kv.first != o.reference; })) {
+    throw core::InputError(fmt::format("{}: no benchmark besides the reference '{}' to compare", o.baseline, o.reference));
+  }
   fmt::print("reference {}: {:.3f} ms (baseline) -> {:.3f} ms (current); tolerance +{:.0f}%\n", o.reference,
              ref_b->second.cpu_ns * 1e-6, ref_c->second.cpu_ns * 1e-6, 100.0 * o.tolerance);
   fmt::print("{:<52} {:>10} {:>10} {:>8}  {}\n", "benchmark", "base/ref", "cur/ref", "change", "verdict");

@@ -23,6 +23,7 @@
 #include "urabench/analysis/record.hpp"
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/input_file.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/datasets/dataset.hpp"
 #include "urabench/datasets/probability_source.hpp"
@@ -87,8 +88,12 @@ struct Context {
 };
 
 nlohmann::json read_json_file(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: cannot open (is this a run directory?)", file.string()));
+  std::ifstream in;
+  try {
+    in = core::open_input_file(file, std::ios::in);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{} (is this a run directory?)", e.what()));
+  }
   auto j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded()) throw InputError(fmt::format("{}: not JSON", file.string()));
   return j;
@@ -96,7 +101,7 @@ nlohmann::json read_json_file(const fs::path& file) {
 
 std::map<std::string, std::vector<Cell>> read_paths(const fs::path& file) {
   std::map<std::string, std::vector<Cell>> paths;
-  std::ifstream in(file);
+  std::ifstream in = core::open_input_file(file, std::ios::in);
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     if (line.empty()) continue;
@@ -119,7 +124,7 @@ RunFiles read_run(const fs::path& dir) {
   if (!r.manifest.contains("experiment") || !r.manifest.at("experiment").is_object()) {
     throw InputError(fmt::format("{}: manifest has no 'experiment'", (dir / "manifest.json").string()));
   }
-  r.records = analysis::sorted_by_key(analysis::read_records_jsonl((dir / "records.jsonl").string()));
+  r.records = analysis::sorted_by_key(analysis::read_records_for_tables((dir / "records.jsonl").string()));
   r.has_paths = fs::exists(dir / "paths.jsonl");
   if (r.has_paths) r.paths = read_paths(dir / "paths.jsonl");
   return r;

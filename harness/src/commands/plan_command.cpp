@@ -61,6 +61,14 @@ void run_plan(const PlanOptions& o, int& exit_code) {
   const PlanningMaps maps =
       movingai ? load_movingai_maps(o.map)
                : load_planning_maps(o.prob, o.gt.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.gt), o.grid);
+  if (!movingai && (maps.native_width != maps.probability.width() || maps.native_height != maps.probability.height())) {
+    // Coordinates written in the image's own frame would silently mean other cells: say so.
+    fmt::print(stderr,
+               "plan: {} is {}x{}; planning on the {}x{} grid of --grid {} (--start and --goal are cells of that grid; "
+               "--grid {} plans in the image's own frame)\n",
+               o.prob, maps.native_width, maps.native_height, maps.probability.width(), maps.probability.height(),
+               o.grid, maps.native_width);
+  }
   const core::Cell start = parse_cell(o.start, "--start"), goal = parse_cell(o.goal, "--goal");
   auto planner = make_planner(o, movingai);
   planners::PlanningProblem problem{&maps.probability, start, goal, o.seed};
@@ -123,7 +131,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--planner", o->planner, "planner name (see `urabench planners`)")->default_val("urastar");
   CLI::Option* grid = cmd->add_option("--grid", o->grid, "planning grid width in cells (height keeps the aspect ratio)")
                           ->default_val(600);
-  cmd->add_option("--seed", o->seed, "seed for sampling planners")->default_val(1);
+  cmd->add_option("--seed", o->seed, "seed for sampling planners")->default_val(1)
+      ->check(CLI::Validator(check_seed_text, "SEED"));
   cmd->add_option("--param", o->params, "planner parameter override key=value (repeatable)");
   cmd->add_option("--out", o->out, "directory for a PNG overlay of the path");
   cmd->callback([o, grid, &exit_code] {

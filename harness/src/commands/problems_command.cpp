@@ -12,6 +12,7 @@
 #include "urabench/datasets/keypoints.hpp"
 #include "urabench/datasets/problem_generator.hpp"
 #include "urabench/datasets/scene.hpp"
+#include "urabench/harness/cli_parse.hpp"
 #include "urabench/harness/commands.hpp"
 
 namespace urabench::harness {
@@ -89,7 +90,8 @@ void add_problems_command(CLI::App& app, int& exit_code) {
       "generate", "Random problems: traversable ends on one 8-connected component, >= 1/3 of the grid side apart");
   add_common(generate, *g);
   generate->add_option("--per-image", g->per_image, "problems per image")->default_val(g->per_image);
-  generate->add_option("--seed", g->seed, "seed")->default_val(g->seed);
+  generate->add_option("--seed", g->seed, "seed")->default_val(g->seed)
+      ->check(CLI::Validator(check_seed_text, "SEED"));
   generate->callback([g, &exit_code] {
     over_images(*g, [&](const ds::ImageRecord& r, const core::BinaryGrid& truth) {
       return ds::generate_problems(r, truth, {.per_image = g->per_image, .seed = g->seed});
@@ -103,7 +105,8 @@ void add_problems_command(CLI::App& app, int& exit_code) {
       "keypoints", "Pairs of the aerial-offroad set's reachable keypoints (keypoints-reachable/ discs)");
   add_common(keypoints, *k);
   keypoints->add_option("--per-image", k->per_image, "pairs per image")->default_val(k->per_image);
-  keypoints->add_option("--seed", k->seed, "seed of the pair shuffle")->default_val(k->seed);
+  keypoints->add_option("--seed", k->seed, "seed of the pair shuffle")->default_val(k->seed)
+      ->check(CLI::Validator(check_seed_text, "SEED"));
   keypoints->callback([k, &exit_code] {
     over_images(*k, [&](const ds::ImageRecord& r, const core::BinaryGrid& truth) {
       return ds::keypoint_problems(r, ds::detect_keypoint_discs(ds::keypoints_path(r)), truth, k->per_image, k->seed);

@@ -124,7 +124,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   tables->add_option("--failure-penalty", *penalty, "2max (authors' code), max (paper text) or exclude")->default_val("2max");
   tables->callback([dir, penalty] {
     const std::filesystem::path d = *dir;
-    const auto records = analysis::read_records_jsonl((d / "records.jsonl").string());
+    const auto records = analysis::read_records_for_tables((d / "records.jsonl").string());
     const TableInputs in = table_inputs(d);
     std::cout << analysis::write_tables(d, records, analysis::parse_failure_penalty(*penalty), in.seed, in.missing_cases);
   });

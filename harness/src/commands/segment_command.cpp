@@ -11,6 +11,7 @@
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/map_io.hpp"
+#include "urabench/harness/cli_parse.hpp"
 #include "urabench/harness/commands.hpp"
 #include "urabench/segmentation/batch_prediction.hpp"
 #include "urabench/segmentation/mrd_split.hpp"
@@ -204,7 +205,8 @@ void add_segment_command(CLI::App& app, int& exit_code) {
   train->add_option("--samples-per-image", t->samples_per_image, "augmented windows per image and epoch");
   train->add_option("--lr", t->lr, "Adam learning rate (profile default)");
   train->add_option("--aug-prob", t->aug_prob, "probability of each augmentation (default 0.75)");
-  train->add_option("--seed", t->seed, "seed")->capture_default_str();
+  train->add_option("--seed", t->seed, "seed")->capture_default_str()
+      ->check(CLI::Validator(check_seed_text, "SEED"));
   train->add_option("--val-count", t->val_count, "training images held out for validation (default: a tenth)");
   train->add_option("--limit", t->limit, "use only the first N training pairs");
   train->add_flag("--resume", t->resume, "continue from <out>/checkpoint.pt");

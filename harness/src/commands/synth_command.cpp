@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "urabench/datasets/synthetic.hpp"
+#include "urabench/harness/cli_parse.hpp"
 #include "urabench/harness/commands.hpp"
 
 namespace urabench::harness {
@@ -28,7 +29,8 @@ void add_synth_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--size", o->size, "scene width in pixels (and height unless --height)")->default_val(o->size);
   cmd->add_option("--height", o->height, "scene height in pixels (default: --size)");
   cmd->add_option("--seed", o->seed, "seed of the first scene; scene i uses seed+i and is named synthetic-<seed+i>")
-      ->default_val(o->seed);
+      ->default_val(o->seed)
+      ->check(CLI::Validator(check_seed_text, "SEED"));
   cmd->callback([o, &exit_code] {
     datasets::write_synthetic_dataset(o->out, o->count, o->size, o->height > 0 ? o->height : o->size, o->seed);
     fmt::print("wrote {} scenes to {} (images/, masks/)\n", o->count, o->out);

@@ -53,6 +53,12 @@ std::string to_csv_row(const Record& r);
 
 // Reads a records.jsonl file. A last line cut short by a crash is ignored (reported through
 // `truncated_tail`), any other malformed line is an error naming the line.
+// Every record is checked against the schema (record_schema.hpp); errors are "<file>:<line>: ...".
 std::vector<Record> read_records_jsonl(const std::string& path, bool* truncated_tail = nullptr);
+
+// For `tables` and `figures`: read_records_jsonl, and also refuses a file without records and a
+// key written twice (naming both lines), which would otherwise count twice in every mean.
+// (--resume keeps its own rule: it drops a record written twice by a kill between two writes.)
+std::vector<Record> read_records_for_tables(const std::string& path);
 
 }  // namespace urabench::analysis

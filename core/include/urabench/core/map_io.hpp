@@ -32,6 +32,11 @@ BinaryGrid resample_mask(const BinaryGrid& mask, int width, int height);
 void require_same_aspect(int width_a, int height_a, int width_b, int height_b, const std::string& what,
                          double tolerance = 0.01);
 
+// Throws InputError unless a grid_width x grid_height planning grid has the image's aspect ratio,
+// within 1 % or the one cell that rounding the height costs: "<what>: the planning grid 600x300
+// has another aspect ratio than the image (1500x1500); resampling would distort the map 2:1".
+void require_grid_frame(int image_width, int image_height, int grid_width, int grid_height, const std::string& what);
+
 // Conversions to and from OpenCV matrices (CV_32F for probabilities, CV_8U 0/1 for masks).
 cv::Mat to_mat(const ProbabilityGrid& grid);
 cv::Mat to_mat(const BinaryGrid& grid);

@@ -23,7 +23,10 @@ core::BinaryGrid load_label(const ImageRecord& record);
 std::pair<int, int> native_size(const ImageRecord& record);
 // The planning grid for a record: `side` cells wide, the height keeping the native aspect ratio.
 std::pair<int, int> planning_grid_size(const ImageRecord& record, int side);
-// The ground truth resampled to grid_width x grid_height.
+// Throws InputError unless grid_width x grid_height keeps the record's native aspect ratio
+// (core::require_grid_frame): every probability source calls it before resampling anything.
+void require_grid_frame(const ImageRecord& record, int grid_width, int grid_height);
+// The ground truth resampled to grid_width x grid_height (after require_grid_frame).
 core::BinaryGrid load_ground_truth(const ImageRecord& record, int grid_width, int grid_height);
 
 }  // namespace urabench::datasets

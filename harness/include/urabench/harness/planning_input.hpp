@@ -17,8 +17,11 @@ std::pair<int, int> grid_size_for(int width, int height, int side);
 struct PlanningMaps {
   core::ProbabilityGrid probability;
   std::optional<core::BinaryGrid> ground_truth;
+  int native_width = 0, native_height = 0;  // the probability map's own size, before resampling
 };
 
+// Throws InputError before allocating the grids when `run`'s memory estimate (check_run_memory)
+// for one planner on one thread exceeds the memory available.
 PlanningMaps load_planning_maps(const std::filesystem::path& probability_file,
                                 const std::optional<std::filesystem::path>& ground_truth_file, int grid_side);
 
