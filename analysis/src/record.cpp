@@ -179,12 +179,10 @@ struct NumberedRecords {
 };
 
 NumberedRecords read_numbered(const std::string& path, bool* truncated_tail) {
-  std::ifstream in;
-  try {
-    in = core::open_input_file(path, std::ios::in);
-  } catch (const core::InputError& e) {
-    throw core::InputError(fmt::format("{} (cannot open records file)", e.what()));
+  if (const std::string why = core::unreadable_reason(path); !why.empty()) {
+    throw core::InputError(fmt::format("{}: cannot open records file ({})", path, why));
   }
+  std::ifstream in = core::open_input_file(path, std::ios::in);
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) lines.push_back(line);

@@ -204,7 +204,8 @@ cv::Mat read_image_file(const std::filesystem::path& path, int flags) {
   if (h.width > limit || h.height > limit / h.width) {
     throw InputError(fmt::format("{}: image too large: its header declares {}x{} = {} pixels, more than the limit of "
                                  "{} (raise it with the environment variable OPENCV_IO_MAX_IMAGE_PIXELS)",
-                                 what, h.width, h.height, h.width * h.height, pixel_limit_text(limit)));
+                                 what, h.width, h.height, static_cast<long double>(h.width) * h.height,
+                                 pixel_limit_text(limit)));
   }
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   if (h.format == ImageFormat::jpeg) {

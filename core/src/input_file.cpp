@@ -12,23 +12,28 @@
 namespace urabench::core {
 namespace fs = std::filesystem;
 
-void require_readable_file(const fs::path& path) {
+std::string unreadable_reason(const fs::path& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);  // follows links; never throws with ec
-  if (st.type() == fs::file_type::not_found) throw InputError(fmt::format("{}: no such file", path.string()));
+  if (st.type() == fs::file_type::not_found) return "no such file";
   if (ec) {
-    if (ec == std::errc::too_many_symbolic_link_levels) {
-      throw InputError(fmt::format("{}: symbolic link loop (too many levels of symbolic links)", path.string()));
-    }
-    throw InputError(fmt::format("{}: cannot open ({})", path.string(), ec.message()));
+    if (ec == std::errc::too_many_symbolic_link_levels) return "symbolic link loop (too many levels of symbolic links)";
+    return fmt::format("cannot open ({})", ec.message());
   }
-  if (st.type() == fs::file_type::directory) throw InputError(fmt::format("{}: is a directory, not a file", path.string()));
+  if (st.type() == fs::file_type::directory) return "is a directory, not a file";
   // Opening is the only reliable test of permission (root reads everything, ACLs, ...).
   errno = 0;
   std::ifstream probe(path, std::ios::binary);
   if (!probe) {
     const int err = errno;
-    throw InputError(fmt::format("{}: cannot open ({})", path.string(), err != 0 ? std::strerror(err) : "unknown error"));
+    return fmt::format("cannot open ({})", err != 0 ? std::strerror(err) : "unknown error");
+  }
+  return {};
+}
+
+void require_readable_file(const fs::path& path) {
+  if (const std::string why = unreadable_reason(path); !why.empty()) {
+    throw InputError(fmt::format("{}: {}", path.string(), why));
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -30,7 +31,13 @@ template <class T>
 void read_number(const nlohmann::json& config, const std::string& key, T& value, const core::ParamRange<T>& range,
                  const std::string& what) {
   if (!config.contains(key)) return;
-  value = core::read_in_range(config.at(key), range, fmt::format("{}: '{}'", what, key));
+  const auto& v = config.at(key);
+  const bool integral = std::is_integral_v<T>;
+  if (integral ? !v.is_number_integer() : !v.is_number()) {
+    throw core::InputError(
+        fmt::format("{}: '{}' expected {}, got {}", what, key, integral ? "an integer" : "a number", v.dump()));
+  }
+  value = core::read_in_range(v, range, fmt::format("{}: '{}'", what, key));
 }
 
 inline void read_string(const nlohmann::json& config, const std::string& key, std::string& value, const std::string& what) {

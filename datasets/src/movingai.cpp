@@ -23,12 +23,10 @@ constexpr int kMaxSide = 1 << 16;  // larger than any published map; keeps W * H
 
 // Reads every line of a file, without its line end ("\n" or "\r\n").
 std::vector<std::string> read_lines(const fs::path& file, const char* what) {
-  std::ifstream in;
-  try {
-    in = core::open_input_file(file);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{} ({})", e.what(), what));
+  if (const std::string why = core::unreadable_reason(file); !why.empty()) {
+    throw InputError(fmt::format("{}: {} not found or not a regular file ({})", file.string(), what, why));
   }
+  std::ifstream in = core::open_input_file(file);
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) {

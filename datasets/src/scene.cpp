@@ -79,8 +79,9 @@ void require_grid_frame(const ImageRecord& record, int grid_width, int grid_heig
 }
 
 core::BinaryGrid load_ground_truth(const ImageRecord& record, int grid_width, int grid_height) {
-  require_grid_frame(record, grid_width, grid_height);
   const core::BinaryGrid label = load_label(record);
+  core::require_grid_frame(label.width(), label.height(), grid_width, grid_height,
+                           fmt::format("{}/{}/{}", record.dataset, record.split, record.stem));
   if (record.image) {
     const auto [iw, ih] = image_dimensions(*record.image);
     core::require_same_aspect(iw, ih, label.width(), label.height(),

@@ -75,7 +75,9 @@ TEST(PlannerParams, TheIssuesExamplesAreRefusedWhenRead) {
 // A new parameter read without a range fails here.
 TEST(PlannerParams, EveryNumericParameterOfEveryPlannerHasABound) {
   const auto check = [](const std::string& name, const json& defaults, auto make) {
-    for (const auto& [key, value] : defaults.items()) {
+    for (const auto& item : defaults.items()) {
+      const std::string key = item.key();  // not a structured binding: clang 14 cannot capture one
+      const json& value = item.value();
       if (!value.is_number()) continue;
       const json huge = value.is_number_float() ? json(1e300) : json(std::numeric_limits<std::uint64_t>::max());
       const std::string message = input_error([&] { make(json{{key, huge}}); });

@@ -14,6 +14,9 @@ namespace urabench::core {
 //   "<path>: cannot open (Permission denied)".
 // FIFOs and character devices (process substitution, /dev/stdin) are allowed.
 void require_readable_file(const std::filesystem::path& path);
+// The same test without the throw: empty when `path` opens, else the reason without the path
+// ("no such file", "is a directory, not a file", ...), for readers with their own wording.
+std::string unreadable_reason(const std::filesystem::path& path);
 
 // require_readable_file, then an open stream (binary by default).
 std::ifstream open_input_file(const std::filesystem::path& path, std::ios::openmode mode = std::ios::binary);
