@@ -22,6 +22,7 @@ include(cmake/Warnings.cmake)
 include(cmake/Modules.cmake)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(JPEG REQUIRED)  # libjpeg itself: its warnings (truncated or corrupt data) are errors to us
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)

@@ -143,7 +143,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     const RunDirectory run_dir(d);
     std::optional<RunDirectoryLock> lock;  // no run or merge may be writing it meanwhile
     if (std::filesystem::is_directory(d)) lock.emplace(d);
-    const auto records = analysis::read_records_jsonl(run_dir.records().string());
+    const auto records = analysis::read_records_for_tables(run_dir.records().string());
     const TableInputs in = table_inputs(d);
     std::cout << analysis::write_tables(d, records, analysis::parse_failure_penalty(*penalty), in.seed, in.missing_cases,
                                         in.footer);
