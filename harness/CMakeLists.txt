@@ -5,7 +5,7 @@ urabench_library(harness
           src/commands/synth_command.cpp src/commands/problems_command.cpp
           src/commands/figures_command.cpp
           src/commands/compare_command.cpp
-          src/commands/merge_command.cpp
+          src/commands/merge_command.cpp src/commands/planners_command.cpp
   DEPS urabench::core urabench::planners urabench::replanning urabench::analysis urabench::datasets CLI11::CLI11 nlohmann_json::nlohmann_json
        fmt::fmt TBB::tbb tomlplusplus::tomlplusplus)
 target_compile_definitions(urabench_harness PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,7 +17,7 @@ add_dependencies(urabench urabench_modules)
 if(TARGET urabench_segmentation)
   # LibTorch: `segment` and the `model` source, in a module loaded on demand (src/modules/torch_module.hpp).
   urabench_module(urabench_torch_module
-    SOURCES src/modules/torch_module.cpp src/commands/segment_command.cpp
+    SOURCES src/modules/torch_module.cpp src/commands/segment_command.cpp src/cli_parse.cpp
     DEPS urabench::segmentation urabench::datasets urabench::core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
   target_include_directories(urabench_torch_module PRIVATE include)
   target_compile_definitions(urabench PRIVATE URABENCH_HAVE_TORCH)

@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
     urabench::harness::add_figures_command(app, exit_code);
     urabench::harness::add_compare_command(app, exit_code);
     urabench::harness::add_merge_command(app, exit_code);
+    urabench::harness::add_planners_command(app, exit_code);
 #ifdef URABENCH_HAVE_TORCH
     register_model_source();
     add_segment(app, exit_code, argc, argv);

@@ -72,6 +72,13 @@ std::vector<std::string> static_planner_names() {
   return names;
 }
 
+std::string static_planner_summary(std::string_view name) {
+  for (const Entry& e : entries()) {
+    if (e.name == name) return std::string(e.summary);
+  }
+  throw core::InputError(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(static_planner_names(), ", ")));
+}
+
 bool is_static_planner(std::string_view name) {
   for (const Entry& e : entries()) {
     if (e.name == name) return true;

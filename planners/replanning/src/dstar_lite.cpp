@@ -24,9 +24,11 @@ DStarLiteParams DStarLiteParams::with(const nlohmann::json& overrides, const std
       .read("check_invariants", p.check_invariants);
   std::string rhs_rule = p.rhs_infinite_after_obstacle ? "infinity" : "best_successor";
   std::string ties = p.authors_ties ? "authors" : "urabench";
-  reader.read("diagonal_cost", p.diagonal_cost).read("rhs_after_obstacle", rhs_rule).read("tie_breaking", ties);
+  // A diagonal's cost: sqrt(2) is its length; the authors' D* Lite used 2 and their RRA* 1.
+  reader.read("diagonal_cost", p.diagonal_cost, core::closed(1.0, 2.0))
+      .read("rhs_after_obstacle", rhs_rule)
+      .read("tie_breaking", ties);
   reader.finish();
-  p.diagonal_cost = detail::finish_diagonal_cost(planner, p.diagonal_cost);
   p.rhs_infinite_after_obstacle = detail::finish_choice(planner, "rhs_after_obstacle", rhs_rule, "best_successor", "infinity");
   p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "urabench", "authors");
   detail::finish_belief(planner, belief_name, p.belief);

@@ -37,13 +37,4 @@ inline bool finish_choice(const std::string& planner, const std::string& key, co
   throw core::InputError(planner + ": " + key + " must be \"" + first + "\" or \"" + second + "\", got \"" + value + "\"");
 }
 
-// The cost of a diagonal move of the length model: sqrt(2) is its length; the authors' D* Lite
-// used 2 and their RRA* 1, so [1, 2] covers every reading.
-inline double finish_diagonal_cost(const std::string& planner, double cost) {
-  if (!(cost >= 1.0 && cost <= 2.0)) {
-    throw core::InputError(planner + ": diagonal_cost must be in [1, 2], got " + std::to_string(cost));
-  }
-  return cost;
-}
-
 }  // namespace urabench::replanning::detail

@@ -46,6 +46,13 @@ std::vector<std::string> replanner_names() {
   return names;
 }
 
+std::string replanner_summary(std::string_view name) {
+  for (const Entry& e : entries()) {
+    if (e.name == name) return std::string(e.summary);
+  }
+  throw core::InputError(fmt::format("unknown replanner '{}' (known: {})", name, fmt::join(replanner_names(), ", ")));
+}
+
 bool is_replanner(std::string_view name) {
   for (const Entry& e : entries()) {
     if (e.name == name) return true;

@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>  // the cv::IMREAD_* flags only: decoding goes through core/image_codecs.hpp
 
 namespace urabench::core {
 

@@ -3,6 +3,7 @@
 // unknown keys and wrong types with a message that names the planner and the key.
 #include <set>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,32 @@ namespace urabench::planners {
 // Numbers are read through core::read_in_range: integers never wrap, and a parameter read with a
 // range (declared once, at its read in the planner's `with`) is refused outside it, naming the
 // planner, the parameter, the value and the range.
+// What `urabench planners` shows of a parameter: its key and, for a number, its declared range.
+struct ParamDeclaration {
+  std::string key;
+  std::string range;  // e.g. "[1, 1e+06]", "1..100000"; empty for booleans and strings
+};
+
+// While one lives on a thread, every ParamReader on that thread records the keys it reads (once
+// each, in reading order) with their ranges: building a planner with no overrides inside one lists
+// what the planner accepts, from the reader itself, so the list cannot drift from what is read.
+// Captures nest; a reader inside a dlopen'ed module (ompl-rrtstar) records into the module's own
+// copy and is not seen.
+class ParamDeclarationCapture {
+ public:
+  ParamDeclarationCapture();
+  ~ParamDeclarationCapture();
+  ParamDeclarationCapture(const ParamDeclarationCapture&) = delete;
+  ParamDeclarationCapture& operator=(const ParamDeclarationCapture&) = delete;
+  const std::vector<ParamDeclaration>& declarations() const { return declared_; }
+  // Records into the innermost capture of this thread, if any.
+  static void record(const std::string& key, std::string range);
+
+ private:
+  std::vector<ParamDeclaration> declared_;
+  ParamDeclarationCapture* outer_;
+};
+
 class ParamReader {
  public:
   ParamReader(const nlohmann::json& overrides, std::string planner);
@@ -25,6 +52,7 @@ class ParamReader {
       return read(key, value, core::ParamRange<T>{});
     } else {
       known_.insert(key);
+      ParamDeclarationCapture::record(key, "");
       if (!overrides_.contains(key)) return *this;
       const auto& v = overrides_.at(key);
       if constexpr (std::is_same_v<T, bool>) {
@@ -42,6 +70,7 @@ class ParamReader {
   template <class T>
   ParamReader& read(const std::string& key, T& value, const core::ParamRange<T>& range) {
     known_.insert(key);
+    ParamDeclarationCapture::record(key, range.describe());
     const std::string where = planner_ + ": parameter '" + key + "'";
     if (overrides_.contains(key)) {
       value = core::read_in_range(overrides_.at(key), range, where);

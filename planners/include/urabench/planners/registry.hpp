@@ -16,5 +16,7 @@ std::unique_ptr<StaticPlanner> make_static_planner(std::string_view name,
                                                    const nlohmann::json& overrides = nlohmann::json::object());
 std::vector<std::string> static_planner_names();
 bool is_static_planner(std::string_view name);
+// Its one-line summary (`urabench planners`); InputError for an unknown name.
+std::string static_planner_summary(std::string_view name);
 
 }  // namespace urabench::planners

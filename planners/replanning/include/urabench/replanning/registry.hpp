@@ -16,6 +16,8 @@ namespace urabench::replanning {
 std::unique_ptr<Replanner> make_replanner(std::string_view name,
                                           const nlohmann::json& overrides = nlohmann::json::object());
 std::vector<std::string> replanner_names();
+// Its one-line summary (`urabench planners`); InputError for an unknown name.
+std::string replanner_summary(std::string_view name);
 bool is_replanner(std::string_view name);
 
 }  // namespace urabench::replanning
