@@ -74,7 +74,8 @@ ImageHeader jpeg_header(std::string_view b, const std::string& what) {
 ImageHeader tiff_header(std::string_view b, const std::string& what) {
   const bool little = b[0] == 'I';
   const auto num = [&](std::uint64_t at, int bytes) -> std::uint64_t {
-    if (at + static_cast<std::uint64_t>(bytes) > b.size()) no_size(what);
+    // Compared without adding to `at`: a directory offset near 2^64 would wrap the sum.
+    if (at > b.size() || static_cast<std::uint64_t>(bytes) > b.size() - at) no_size(what);
     return little ? le(b, static_cast<std::size_t>(at), bytes) : be(b, static_cast<std::size_t>(at), bytes);
   };
   const bool big = num(2, 2) == 43;

@@ -150,6 +150,17 @@ TEST_F(LyingImages, TruncatedTiffAndPngAreRefused) {
   EXPECT_THAT(input_error([&] { core::load_mask(png_ihdr_only); }), HasSubstr("cannot decode image"));
 }
 
+// Found by the map_loader fuzzer: a BigTIFF whose first directory offset is 2^64 - 1 wrapped the
+// bounds check (offset + width) and read before the buffer.
+TEST_F(LyingImages, ADirectoryOffsetNearTwoToTheSixtyFourIsRefused) {
+  std::string big_tiff("II\x2b\x00\x08\x00\x00\x00", 8);
+  big_tiff += std::string(8, '\xff');  // the first IFD at 0xFFFFFFFFFFFFFFFF
+  big_tiff += std::string(32, '\0');
+  EXPECT_THROW(core::parse_image_header(big_tiff, "wrap.tif"), core::InputError);
+  const auto file = write("wrap.tif", big_tiff);
+  EXPECT_THAT(input_error([&] { core::load_mask(file); }), HasSubstr("no size in its header"));
+}
+
 TEST_F(LyingImages, DirectoriesLoopsAndUnreadableFilesAreNamed) {
   fs::create_directories(dir_ / "folder.png");
   EXPECT_THAT(input_error([&] { core::load_mask(dir_ / "folder.png"); }), HasSubstr("is a directory, not a file"));
