@@ -51,15 +51,7 @@ class Startup : public ::testing::Test {
   }
   // With URABENCH_MODULE_DIR set, modules are looked for there only: an empty folder hides them.
   std::string without_modules() const { return "URABENCH_MODULE_DIR=" + (dir_ / "empty").string() + " "; }
-  CommandRun run_hidden(const std::string& args) const {
-    const std::string cmd = without_modules() + URABENCH_EXE + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    while (pipe && std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-    const int status = pipe ? pclose(pipe) : -1;
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-  }
+  CommandRun run_hidden(const std::string& args) const { return run_urabench(args, without_modules()); }
   fs::path dir_;
 };
 

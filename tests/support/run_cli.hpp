@@ -12,8 +12,9 @@ struct CommandRun {
   std::string out;  // stdout and stderr together
 };
 
-inline CommandRun run_urabench(const std::string& args) {
-  const std::string cmd = std::string(URABENCH_EXE) + " " + args + " 2>&1";
+// `env_prefix`, e.g. "NAME=value ", is put before the executable in the shell command.
+inline CommandRun run_urabench(const std::string& args, const std::string& env_prefix = "") {
+  const std::string cmd = env_prefix + std::string(URABENCH_EXE) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
