@@ -31,7 +31,17 @@ TrainingSample augment(const TrainingSample& sample, int input_size, const Augme
   }
   const int w = sample.rgb.cols, h = sample.rgb.rows;
   const int cw = std::min(side, w), ch = std::min(side, h);
-  const cv::Rect window(uniform_int(0, w - cw, rng), uniform_int(0, h - ch, rng), cw, ch);
+  auto draw = [&] { return cv::Rect(uniform_int(0, w - cw, rng), uniform_int(0, h - ch, rng), cw, ch); };
+  cv::Rect window = draw();
+  if (config.min_valid_fraction > 0) {
+    const double area = static_cast<double>(cw) * ch;
+    double best = cv::countNonZero(sample.valid(window)) / area;
+    for (int i = 1; i < AugmentationConfig::kWindowDraws && best < config.min_valid_fraction; ++i) {
+      const cv::Rect candidate = draw();
+      const double valid = cv::countNonZero(sample.valid(candidate)) / area;
+      if (valid > best) best = valid, window = candidate;
+    }
+  }
   TrainingSample out{sample.rgb(window).clone(), sample.label(window).clone(), sample.valid(window).clone()};
   resize_all(out, input_size);
 

@@ -52,6 +52,7 @@ TrainConfig training_profile(std::string_view profile, Architecture architecture
     c.augmentation = AugmentationConfig::none();
     c.augmentation.horizontal_flip = c.augmentation.vertical_flip = 0.5;
     c.augmentation.right_angle_rotation = 0.75;
+    c.augmentation.min_valid_fraction = 0.9;
   } else if (profile == "smoke") {
     c.model.image_size = 0;
     c.model.input_size = 64;
@@ -78,6 +79,7 @@ std::string to_json(const TrainConfig& c) {
                      {"vertical_flip", a.vertical_flip},
                      {"rotation", a.rotation},
                      {"right_angle_rotation", a.right_angle_rotation},
+                     {"min_valid_fraction", a.min_valid_fraction},
                      {"crop_min_scale", a.crop_min_scale}}},
                    {"seed", c.seed},
                    {"loss", to_string(c.loss)},

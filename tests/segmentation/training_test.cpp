@@ -280,6 +280,34 @@ TEST(SegmentationAugmentation, RightAngleRotationTurnsImageAndLabelExactly) {
   EXPECT_EQ(seen.size(), 3u);
 }
 
+TEST(SegmentationAugmentation, WindowsAvoidNoDataWhenAsked) {
+  // A 256 px tile whose left half is no-data (MRD training tiles are 25-83 % no-data).
+  TrainingSample s = sample_of(urabench::test::synthetic_scene(256, 256, 5));
+  s.valid(cv::Rect(0, 0, 128, 256)).setTo(0);
+  s.rgb(cv::Rect(0, 0, 128, 256)).setTo(cv::Scalar(255, 255, 255));
+  auto valid_fractions = [&](double min_valid) {
+    AugmentationConfig c = AugmentationConfig::none();
+    c.min_valid_fraction = min_valid;
+    std::mt19937_64 rng(11);
+    std::vector<double> out;
+    for (int i = 0; i < 200; ++i) out.push_back(cv::countNonZero(augment(s, 64, c, rng).valid) / (64.0 * 64.0));
+    return out;
+  };
+  const std::vector<double> anywhere = valid_fractions(0), mostly_imagery = valid_fractions(0.9);
+  // A uniform 64 px window has 90 % imagery with probability 71/193; asked for it, 16 draws miss
+  // with probability (122/193)^16 < 0.1 %.
+  EXPECT_GT(std::count_if(anywhere.begin(), anywhere.end(), [](double v) { return v < 0.9; }), 100);
+  EXPECT_GE(std::count_if(mostly_imagery.begin(), mostly_imagery.end(), [](double v) { return v >= 0.9; }), 198);
+  // The pixels still agree: no-data stays white, labels stay 0/1.
+  AugmentationConfig c = AugmentationConfig::none();
+  c.min_valid_fraction = 0.9;
+  std::mt19937_64 rng(2);
+  const TrainingSample r = augment(s, 64, c, rng);
+  cv::Mat white;
+  cv::inRange(r.rgb, cv::Scalar(255, 255, 255), cv::Scalar(255, 255, 255), white);
+  EXPECT_EQ(cv::countNonZero(white & (r.valid != 0)), 0);
+}
+
 TEST(SegmentationTraining, RecipeNamesAndBadValuesAreChecked) {
   EXPECT_EQ(parse_loss("bce_dice"), Loss::bce_dice);
   EXPECT_EQ(parse_schedule("cosine"), Schedule::cosine);

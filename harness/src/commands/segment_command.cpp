@@ -28,7 +28,7 @@ namespace seg = urabench::segmentation;
 struct TrainOptions {
   std::string dataset = "mrd", split = "train", data, arch = "unet", encoder = "resnet50", profile = "cpu", out;
   std::optional<int> epochs, batch, input_size, image_size, samples_per_image, threads;
-  std::optional<double> lr, aug_prob, positive_weight;
+  std::optional<double> lr, aug_prob, positive_weight, min_valid;
   std::optional<std::string> loss, schedule;
   std::uint64_t seed = 1;
   int val_count = -1, limit = 0;
@@ -78,6 +78,7 @@ void run_train(const TrainOptions& o) {
   if (o.schedule) c.schedule = seg::parse_schedule(*o.schedule);
   if (o.aug_prob) c.augmentation.crop = c.augmentation.horizontal_flip = c.augmentation.vertical_flip =
       c.augmentation.rotation = *o.aug_prob;
+  if (o.min_valid) c.augmentation.min_valid_fraction = *o.min_valid;
   if (o.threads) c.threads = *o.threads;
   c.seed = o.seed;
   c.device = o.device;
@@ -218,6 +219,10 @@ void add_segment_command(CLI::App& app, int& exit_code) {
   train->add_option("--pos-weight", t->positive_weight, "bce_dice: weight of the traversable pixels (profile default)");
   train->add_option("--schedule", t->schedule, "learning rate: constant or cosine (profile default)");
   train->add_option("--aug-prob", t->aug_prob, "probability of each augmentation (default 0.75)");
+  train->add_option("--min-valid", t->min_valid,
+                    "least fraction of a training window with imagery; windows are redrawn up to 16 times "
+                    "(cpu profile 0.9, others 0)")
+      ->check(CLI::Range(0.0, 1.0));
   train->add_option("--seed", t->seed, "seed")->capture_default_str()
       ->check(CLI::Validator(check_seed_text, "SEED"));
   train->add_option("--val-count", t->val_count, "training images held out for validation (default: a tenth)");

@@ -13,7 +13,13 @@ struct AugmentationConfig {
   double crop_min_scale = 0.75;
   // Probability of a rotation by 90, 180 or 270 degrees (exact: no resampling, no uncovered corners).
   double right_angle_rotation = 0;
-  static AugmentationConfig none() { return {0, 0, 0, 0, 1, 0}; }
+  // The least fraction of a window's pixels that must have imagery (valid). A window below it is
+  // drawn again, up to kWindowDraws times, keeping the best. MRD training tiles are 25-83 % no-data
+  // (pure white), the test tiles none: uniform windows would spend half of every batch on blank
+  // paper. 0 draws once, anywhere.
+  double min_valid_fraction = 0;
+  static constexpr int kWindowDraws = 16;
+  static AugmentationConfig none() { return {0, 0, 0, 0, 1, 0, 0}; }
 };
 
 // One training example: 8-bit RGB, label 0/1 (CV_8U), valid 0/1 (CV_8U, 0 on no-data).
