@@ -109,6 +109,40 @@ DatasetSpec parse_dataset(const json& d, const std::filesystem::path& file, cons
   return s;
 }
 
+// [sweep]: source = {key = [v1, v2, ...], ...} (scalars, lists of one length >= 2), mark = "run dir".
+void parse_sweep(const json& j, const std::filesystem::path& file, Experiment& e, const std::string& where) {
+  require_keys(j, {"source", "mark"}, where);
+  if (!j.contains("source") || !j.at("source").is_object() || j.at("source").empty()) {
+    throw InputError(where + ": needs a [sweep.source] table of source parameters, each a list of values");
+  }
+  std::size_t points = 0;
+  for (const auto& [key, values] : j.at("source").items()) {
+    const std::string w = fmt::format("{}.source.{}", where, key);
+    if (key == "type") throw InputError(w + ": the source type cannot be swept (a sweep varies one source's parameters)");
+    if (!values.is_array() || values.size() < 2) throw InputError(w + ": expected a list of two or more values");
+    for (const json& v : values) {
+      if (v.is_structured() || v.is_null()) throw InputError(fmt::format("{}: {} is not a number, string or boolean", w, v.dump()));
+    }
+    if (points != 0 && values.size() != points) {
+      throw InputError(fmt::format("{}: {} values, but the other lists have {} (lists are zipped into points)", w,
+                                   values.size(), points));
+    }
+    points = values.size();
+  }
+  for (std::size_t i = 0; i < points; ++i) {
+    SweepPoint p;
+    for (const auto& [key, values] : j.at("source").items()) {
+      p.source[key] = values.at(i);
+      p.label += fmt::format("{}{}={}", p.label.empty() ? "" : ", ", key, values.at(i).dump());
+    }
+    e.sweep.push_back(std::move(p));
+  }
+  if (j.contains("mark")) {
+    if (!j.at("mark").is_string()) throw InputError(where + ": 'mark' must be the path of a run directory");
+    e.sweep_mark = resolve_project_path(j.at("mark").get<std::string>(), file);
+  }
+}
+
 }  // namespace
 
 std::filesystem::path resolve_project_path(const std::filesystem::path& p, const std::filesystem::path& experiment_file) {
@@ -130,7 +164,7 @@ std::filesystem::path resolve_project_path(const std::filesystem::path& p, const
 Experiment parse_experiment(const json& j, const std::filesystem::path& file) {
   const std::string where = file.string();
   require_keys(j, {"name", "description", "seed", "grid", "data_root", "source", "failure_penalty", "datasets",
-                   "planners", "replanners", "simulation"},
+                   "planners", "replanners", "simulation", "sweep"},
                where);
   Experiment e;
   e.file = file;
@@ -173,6 +207,7 @@ Experiment parse_experiment(const json& j, const std::filesystem::path& file) {
     if (!j.at("simulation").is_object()) throw InputError(where + ": 'simulation' must be a table");
     e.simulation = j.at("simulation");
   }
+  if (j.contains("sweep")) parse_sweep(j.at("sweep"), file, e, where + ": sweep");
   return e;
 }
 

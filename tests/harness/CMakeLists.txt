@@ -17,7 +17,7 @@ add_dependencies(test_datasets_cli urabench)
 target_compile_definitions(test_datasets_cli PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
 
 urabench_test(test_experiments
-  SOURCES experiments_test.cpp
+  SOURCES experiments_test.cpp sweep_test.cpp
   DEPS urabench::harness)
 target_compile_definitions(test_experiments PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -12,11 +12,14 @@
 #include "urabench/analysis/record.hpp"
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/file_write.hpp"
 #include "urabench/harness/commands.hpp"
 #include "urabench/harness/experiment.hpp"
 #include "urabench/harness/experiment_identity.hpp"
 #include "urabench/harness/run_directory.hpp"
+#include "urabench/harness/map_scores.hpp"
 #include "urabench/harness/runner.hpp"
+#include "urabench/harness/sweep.hpp"
 
 namespace urabench::harness {
 namespace {
@@ -28,6 +31,27 @@ struct RunCli {
   bool resume = false, overwrite = false, save_paths = false, quiet = false;
   bool figures = false;
 };
+
+void run_sweep_command(const Experiment& e, const RunOptions& options, const RunCli& o, int& exit_code) {
+  if (options.shard_count > 1) throw core::InputError("--shard: a sweep runs whole; shard each point's experiment instead");
+  if (o.figures) throw core::InputError("--figures: a sweep writes its own figures; run `urabench figures` on a point's directory");
+  const SweepSummary s = run_sweep(e, options);
+  for (std::size_t k = 0; k < s.points.size(); ++k) {
+    const RunSummary& p = s.points[k];
+    if (!p.write_error.empty() || p.not_run > 0) {
+      fmt::print(stderr, "sweep '{}' stopped at point {} of {} ({}): {} case(s) not run{}; finish it with --resume\n",
+                 e.name, k + 1, e.sweep.size(), e.sweep[k].label, p.not_run,
+                 p.write_error.empty() ? "" : ", " + p.write_error);
+      exit_code = 1;
+      return;
+    }
+    if (p.errors > 0) exit_code = 1;
+  }
+  std::cout << s.markdown;
+  fmt::print(stderr, "sweep '{}': {} points -> {}/sweep.md, sweep.csv and {} figure file(s) under {}/figures\n", e.name,
+             s.points.size(), o.out, s.figures.size(), o.out);
+  if (exit_code != 0) fmt::print(stderr, "some cases could not run: see the 'error' column of each point's records.csv\n");
+}
 
 void run(const RunCli& o, int& exit_code) {
   const Experiment e = load_experiment(o.config);
@@ -47,6 +71,10 @@ void run(const RunCli& o, int& exit_code) {
   if (o.figures) options.save_paths = true;  // the path figures draw paths.jsonl
   options.progress = !o.quiet;
   if (!o.data.empty()) options.data_root = o.data;
+  if (!e.sweep.empty()) {
+    run_sweep_command(e, options, o, exit_code);
+    return;
+  }
   const RunSummary s = run_experiment(e, options);
   if (!s.write_error.empty()) {
     fmt::print(stderr, "run '{}' stopped: {}\n{} of {} case(s) of this shard are recorded in {}; no new case was "
@@ -132,6 +160,29 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_flag("--figures", o->figures, "then write figures and report.md/html (as `urabench figures`; implies --save-paths)");
   cmd->callback([o, &exit_code] { run(*o, exit_code); });
+
+  auto maps_dir = std::make_shared<std::string>();
+  auto maps_data = std::make_shared<std::string>();
+  CLI::App* maps = app.add_subcommand(
+      "maps", "Score the maps a finished run planned on against the ground truth (DIR/map_scores.csv, one row per image)");
+  maps->add_option("dir", *maps_dir, "run directory with manifest.json and records.jsonl")->required();
+  maps->add_option("--data", *maps_data, "data root (default: the run's, else $URABENCH_DATA, else ../shared/datasets)");
+  maps->callback([maps_dir, maps_data] {
+    const std::filesystem::path d = *maps_dir;
+    const RunDirectoryLock lock(d);
+    std::optional<std::filesystem::path> root;
+    if (!maps_data->empty()) root = *maps_data;
+    const std::vector<MapScore> scores = score_run_maps(d, root);
+    core::write_file_atomic(d / "map_scores.csv", map_scores_csv(scores));
+    std::cout << "| dataset | split | images | recall | IoU (trav.) | mean IoU | mean M on traversable | mean M elsewhere |\n"
+                 "|---|---|---|---|---|---|---|---|\n";
+    for (const DatasetMapScore& m : mean_by_dataset(scores)) {
+      std::cout << fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", m.dataset, m.split,
+                               m.images, m.recall, m.iou_traversable, m.mean_iou, m.mean_probability_traversable,
+                               m.mean_probability_blocked);
+    }
+    fmt::print(stderr, "maps: {} image(s) scored -> {}\n", scores.size(), (d / "map_scores.csv").string());
+  });
 
   auto dir = std::make_shared<std::string>();
   auto penalty = std::make_shared<std::string>("2max");

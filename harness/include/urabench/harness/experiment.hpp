@@ -35,6 +35,13 @@ struct PlannerSpec {
   nlohmann::json params = nlohmann::json::object();
 };
 
+// One point of a perception sweep: the source parameters it overrides, and a label naming them
+// ("iou=0.2, recall=0.3").
+struct SweepPoint {
+  std::string label;
+  nlohmann::json source = nlohmann::json::object();
+};
+
 struct Experiment {
   std::string name;
   std::string description;
@@ -48,6 +55,11 @@ struct Experiment {
   std::vector<PlannerSpec> planners;    // static planners (Table II)
   std::vector<PlannerSpec> replanners;  // replanners (Table III)
   nlohmann::json simulation = nlohmann::json::object();  // robot/sensor options for replanners
+  // A perception sweep ([sweep], sweep.hpp): the experiment runs once per point. Empty: no sweep.
+  // [sweep.source] maps source parameters to lists of equal length, zipped into points; `mark` names
+  // a finished run directory (e.g. one on model maps) whose results the sweep's figures mark.
+  std::vector<SweepPoint> sweep;
+  std::optional<std::filesystem::path> sweep_mark;
   nlohmann::json as_json;  // the whole experiment as loaded, for the manifest
 };
 
