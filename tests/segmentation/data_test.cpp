@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/map_io.hpp"
@@ -12,6 +13,7 @@
 #include "urabench/segmentation/batch_prediction.hpp"
 #include "urabench/segmentation/mrd_split.hpp"
 #include "urabench/segmentation/prediction_cache.hpp"
+#include "urabench/segmentation/road_label_check.hpp"
 
 namespace {
 
@@ -31,6 +33,45 @@ class TempDir : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };
+
+TEST(RoadLabelCheck, RoadNetworksPassAndBuildingFootprintsAreNamed) {
+  cv::Mat roads = cv::Mat::zeros(600, 600, CV_8U);
+  cv::line(roads, {0, 100}, {599, 180}, 255, 7);
+  cv::line(roads, {300, 0}, {320, 599}, 255, 7);
+  cv::circle(roads, {450, 450}, 80, 255, 6);
+  EXPECT_FALSE(road_label_problem(roads).has_value());
+  EXPECT_LE(label_shape(roads).components, 3);
+  EXPECT_LT(label_shape(roads).thick_fraction, 0.05);  // 7 px lines survive a 9 px erosion only where they cross
+  cv::Mat buildings = cv::Mat::zeros(600, 600, CV_8U);
+  for (int y = 10; y < 590; y += 30) {
+    for (int x = 10; x < 590; x += 30) cv::rectangle(buildings, cv::Rect(x, y, 16, 12), 255, cv::FILLED);
+  }
+  const auto why = road_label_problem(buildings);
+  ASSERT_TRUE(why.has_value());
+  EXPECT_NE(why->find("400 separate pieces"), std::string::npos) << *why;
+  EXPECT_FALSE(road_label_problem(cv::Mat::zeros(10, 10, CV_8U)).has_value());  // an empty tile is no building map
+}
+
+// In the data root, 17 MRD training labels are building footprints (checked by eye on overlays of
+// three of them); every test label is a road map.
+TEST(RoadLabelCheck, FindsTheBuildingLabelsAmongTheSharedMrdTrainingPairs) {
+  const fs::path root = fs::path(URABENCH_SHARED_DIR) / "datasets";
+  if (!fs::is_directory(root / "mrd")) GTEST_SKIP() << "no shared MRD samples";
+  std::vector<std::string> flagged;
+  for (const auto& p : list_mrd_split(root, "train").pairs) {
+    if (road_label_problem(cv::imread(p.label.string(), cv::IMREAD_GRAYSCALE))) flagged.push_back(p.stem);
+  }
+  EXPECT_EQ(flagged.size(), 17u);
+  for (const char* stem : {"23429035_15", "23579140_15", "23129065_15", "23878945_15"}) {
+    EXPECT_NE(std::find(flagged.begin(), flagged.end(), stem), flagged.end()) << stem;
+  }
+  for (const char* stem : {"10078735_15", "23279050_15", "26129290_15"}) {  // dense city roads and rural ones
+    EXPECT_EQ(std::find(flagged.begin(), flagged.end(), stem), flagged.end()) << stem;
+  }
+  for (const auto& entry : fs::directory_iterator(root / "mrd" / "png" / "test_labels")) {
+    EXPECT_FALSE(road_label_problem(cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE)).has_value()) << entry.path();
+  }
+}
 
 TEST(MrdSplit, ListsTheSharedSamples) {
   const fs::path root = fs::path(URABENCH_SHARED_DIR) / "datasets";

@@ -2,6 +2,8 @@
 // Only LibTorch-free segmentation headers are included here.
 #include <fmt/format.h>
 
+#include <fstream>
+
 #include <algorithm>
 #include <filesystem>
 #include <memory>
@@ -17,6 +19,7 @@
 #include "urabench/segmentation/mrd_split.hpp"
 #include "urabench/segmentation/rgb_image.hpp"
 #include "urabench/segmentation/segmentation_table.hpp"
+#include "urabench/segmentation/road_label_check.hpp"
 #include "urabench/segmentation/training.hpp"
 
 namespace urabench::harness {
@@ -32,7 +35,7 @@ struct TrainOptions {
   std::optional<std::string> loss, schedule;
   std::uint64_t seed = 1;
   int val_count = -1, limit = 0;
-  bool resume = false;
+  bool resume = false, keep_all_labels = false;
   std::string device = "auto", encoder_weights;
 };
 
@@ -86,6 +89,21 @@ void run_train(const TrainOptions& o) {
 
   const fs::path root = data_root(o.data);
   std::vector<seg::ImageLabelPair> pairs = seg::list_mrd_split(root, o.split).pairs;
+  // Labels that are not road maps (seg::road_label_problem) are left out before the split, and named.
+  std::vector<std::string> excluded;
+  if (!o.keep_all_labels) {
+    std::erase_if(pairs, [&](const seg::ImageLabelPair& p) {
+      const auto problem = seg::road_label_problem(core::to_mat(core::load_mask(p.label)));
+      if (problem) excluded.push_back(fmt::format("{}: {}", p.label.string(), *problem));
+      return problem.has_value();
+    });
+    if (!excluded.empty()) {
+      fmt::print(stderr, "segment train: left out {} pair(s) whose label is not a road map (--keep-all-labels keeps them):\n",
+                 excluded.size());
+      for (const auto& e : excluded) fmt::print(stderr, "  {}\n", e);
+    }
+    if (pairs.empty()) throw core::InputError(fmt::format("MRD split '{}': no pair has a road label", o.split));
+  }
   if (o.limit > 0 && static_cast<std::size_t>(o.limit) < pairs.size()) pairs.resize(static_cast<std::size_t>(o.limit));
   std::vector<seg::ImageLabelPair> val_pairs;
   if (o.val_count < 0 && fs::is_directory(root / "mrd" / "png" / "val")) {
@@ -101,6 +119,13 @@ void run_train(const TrainOptions& o) {
     auto by_stem = [](const auto& a, const auto& b) { return a.stem < b.stem; };
     std::sort(pairs.begin(), pairs.end(), by_stem);
     std::sort(val_pairs.begin(), val_pairs.end(), by_stem);
+  }
+  {
+    fs::create_directories(o.out);
+    std::ofstream list(fs::path(o.out) / "excluded.txt");
+    list << "# training pairs left out, and why (segmentation/road_label_check.hpp)\n";
+    for (const auto& e : excluded) list << e << "\n";
+    if (!list) throw core::InputError(fmt::format("{}: cannot write excluded.txt", o.out));
   }
   std::vector<seg::LabelledImage> train, val;
   for (const auto& p : pairs) train.push_back(load_pair(p));
@@ -227,6 +252,8 @@ void add_segment_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Validator(check_seed_text, "SEED"));
   train->add_option("--val-count", t->val_count, "training images held out for validation (default: a tenth)");
   train->add_option("--limit", t->limit, "use only the first N training pairs");
+  train->add_flag("--keep-all-labels", t->keep_all_labels,
+                  "also train on pairs whose label is not a road map (by default they are left out and listed)");
   train->add_flag("--resume", t->resume, "continue from <out>/checkpoint.pt");
   train->add_option("--device", t->device, "auto, cpu, cuda or cuda:N")->capture_default_str();
   train->add_option("--threads", t->threads, "LibTorch threads");
