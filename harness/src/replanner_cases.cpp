@@ -23,9 +23,14 @@ replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
       .read("sensor_rays", o.sensor_rays, core::closed(1, 100'000))
       .read("max_steps", o.max_steps, core::closed<std::uint64_t>(0, 100'000'000));
   std::string pattern = replanning::to_string(o.sensor_pattern);
-  reader.read("sensor_pattern", pattern);
+  std::string counting = o.authors_counting ? "authors" : "urabench";
+  reader.read("sensor_pattern", pattern).read("counting", counting);
   reader.finish();
   o.sensor_pattern = replanning::parse_ray_pattern(pattern);
+  if (counting != "urabench" && counting != "authors") {
+    throw core::InputError(fmt::format("simulation: counting must be \"urabench\" or \"authors\", got \"{}\"", counting));
+  }
+  o.authors_counting = counting == "authors";
   return o;
 }
 

@@ -7,10 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <cstdlib>
 #include <iostream>
-
-#include <fmt/format.h>
 
 #include "authors_reference.hpp"
 #include "urabench/analysis/metrics.hpp"
@@ -50,6 +47,19 @@ void report(const char* what, const Traverse& t, const nlohmann::json& ref, std:
             << t.result.replans << ", expanded " << t.result.expanded << "; authors " << authors_cells
             << " cells, length " << ref.at("path_length").get<double>() << ", replans " << ref.at("replans")
             << "; same trajectory for the first " << t.first_difference << " cells\n";
+}
+
+// Where the two trajectories part: a few cells either side of the first difference, printed
+// with the report so that a failing match shows where to look.
+void show_divergence(const Traverse& t, const std::vector<core::Cell>& authors_path, const core::BinaryGrid& truth) {
+  const std::size_t k = t.first_difference, from = k > 3 ? k - 3 : 0;
+  for (std::size_t i = from; i < k + 8 && (i < t.result.path.size() || i < authors_path.size()); ++i) {
+    const auto cell = [&](const std::vector<core::Cell>& path) {
+      if (i >= path.size()) return std::string("-");
+      return "(" + std::to_string(path[i].x) + ", " + std::to_string(path[i].y) + (truth[path[i]] ? ")" : ") obstacle");
+    };
+    std::cout << "  " << i << ": urabench " << cell(t.result.path) << ", authors " << cell(authors_path) << "\n";
+  }
 }
 
 // The authors' D* Lite (DLITE.py): diagonal moves cost 2, rhs becomes infinity after an obstacle,
@@ -115,6 +125,89 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(defaults.at("rhs_after_obstacle"), "best_successor");
 }
 
+// The authors' RRA* (RRA.py): diagonal moves cost 1 (linkCostGrabber), repairs only when the next
+// cell of its path is a sensed obstacle, only f taken from a better parent, Euclidean keys.
+const nlohmann::json kRraStarAuthors = {
+    {"diagonal_cost", 1.0}, {"repair", "next_blocked"}, {"better_parent", "f_only"}, {"heuristic", "euclidean"}};
+
+// Their trajectory lists the robot cell again after every repair (the cell it stood on when the
+// next cell turned out blocked): its moves are the steps between different cells.
+std::size_t moves_of(const std::vector<core::Cell>& trajectory) {
+  std::size_t moves = 0;
+  for (std::size_t i = 1; i < trajectory.size(); ++i) moves += trajectory[i] != trajectory[i - 1] ? 1 : 0;
+  return moves;
+}
+
+std::vector<core::Cell> without_repeats(const std::vector<core::Cell>& trajectory) {
+  std::vector<core::Cell> out;
+  for (const core::Cell c : trajectory) {
+    if (out.empty() || out.back() != c) out.push_back(c);
+  }
+  return out;
+}
+
+TEST(AuthorsMode, RraStarMatchesTheAuthorsTraverse) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "RRA");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "RRA");
+  ASSERT_TRUE(ref && ref_path) << "RRA_0.json missing beside probability.npy";
+  ASSERT_TRUE(ref->at("success").get<bool>());
+  ASSERT_EQ(ref_path->size(), ref->at("path_cells").get<std::size_t>());
+  const std::vector<core::Cell> theirs = without_repeats(*ref_path);
+  const double moves = static_cast<double>(moves_of(*ref_path)), length = ref->at("path_length").get<double>();
+  // Every repeated cell is one repair: their replans.
+  ASSERT_EQ(ref_path->size() - 1 - moves_of(*ref_path), ref->at("replans").get<std::size_t>());
+
+  SimulationOptions o = authors_sensor(500);
+  o.authors_counting = true;
+  const Traverse t = run(p, "rrastar", kRraStarAuthors, theirs, o);
+  report("rrastar authors", t, *ref, theirs.size());
+  show_divergence(t, theirs, p.truth);
+  ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
+  EXPECT_NEAR(static_cast<double>(t.result.steps), moves, 0.01 * moves);
+  EXPECT_NEAR(t.length, length, 0.01 * length);
+  // Reached: the same trajectory cell for cell, and their replan count as their repairs.
+  EXPECT_EQ(t.first_difference, theirs.size());
+  EXPECT_EQ(t.result.replans, ref->at("replans").get<std::uint64_t>());
+  EXPECT_EQ(t.result.replans, t.result.repairs);
+}
+
+// Each switch on its own is not enough, and the paper's reading is far from their run: the check
+// above can fail.
+TEST(AuthorsMode, RraStarPaperReadingDiffersFromTheAuthors) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "RRA");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "RRA");
+  ASSERT_TRUE(ref && ref_path);
+  const double length = ref->at("path_length").get<double>();
+  for (const auto& params : {nlohmann::json::object(), nlohmann::json{{"diagonal_cost", 1.0}, {"heuristic", "euclidean"}},
+                             nlohmann::json{{"repair", "next_blocked"}, {"heuristic", "euclidean"}}}) {
+    const Traverse t = run(p, "rrastar", params, without_repeats(*ref_path), authors_sensor(500));
+    report(("rrastar " + params.dump()).c_str(), t, *ref, without_repeats(*ref_path).size());
+    EXPECT_GT(std::abs(t.length - length), 0.01 * length) << params.dump();
+  }
+  // Without f-only parents the trajectory is the same, but it takes 408 repairs, not their 397.
+  const nlohmann::json no_f_only = {{"diagonal_cost", 1.0}, {"repair", "next_blocked"}, {"heuristic", "euclidean"}};
+  SimulationOptions o = authors_sensor(500);
+  o.authors_counting = true;
+  const Traverse t = run(p, "rrastar", no_f_only, without_repeats(*ref_path), o);
+  EXPECT_NE(t.result.replans, ref->at("replans").get<std::uint64_t>());
+}
+
+TEST(AuthorsMode, RraStarSwitchesAreCheckedAndRecorded) {
+  EXPECT_THROW(make_replanner("rrastar", {{"diagonal_cost", 0.5}}), core::InputError);
+  EXPECT_THROW(make_replanner("rrastar", {{"repair", "never"}}), core::InputError);
+  EXPECT_THROW(make_replanner("rrastar", {{"better_parent", "g_only"}}), core::InputError);
+  const auto params = make_replanner("rrastar", kRraStarAuthors)->parameters();
+  EXPECT_EQ(params.at("diagonal_cost").get<double>(), 1.0);
+  EXPECT_EQ(params.at("repair"), "next_blocked");
+  EXPECT_EQ(params.at("better_parent"), "f_only");
+  const auto defaults = make_replanner("rrastar")->parameters();
+  EXPECT_EQ(defaults.at("diagonal_cost").get<double>(), std::sqrt(2.0));
+  EXPECT_EQ(defaults.at("repair"), "on_change");
+  EXPECT_EQ(defaults.at("better_parent"), "g_and_parent");
+}
+
 // The authors' ray pattern, worked by hand from their castRays/bresenham: 5 rays are numpy's
 // linspace(0, 2 pi, 5) = 0, pi/2, pi, 3 pi/2, 2 pi. At 3 pi/2 the end x is int(5 + 3 cos(3 pi/2))
 // = int(4.999999999999999) = 4, not 5, and at 2 pi the end y is int(5 + 3 sin(2 pi)) = 4: truncation,
@@ -137,33 +230,4 @@ TEST(AuthorsMode, AuthorsRayPatternCoversTheCellsTheirCodeCovers) {
 }
 
 }  // namespace
-}  // namespace urabench::replanning
-// A diagnostic, not a check (it skips unless AUTHORS_PLANNER is set): runs a replanner on the
-// reference problem and prints where its trajectory leaves the authors'. Environment:
-// AUTHORS_PLANNER, AUTHORS_PARAMS (JSON), AUTHORS_REF (DLITE, RRA, URD), AUTHORS_RAYS,
-// AUTHORS_SENSOR (set: the authors' ray pattern).
-namespace urabench::replanning {
-TEST(AuthorsModeDebug, Dump) {
-  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", urabench::testing::kDynamicStart, urabench::testing::kDynamicGoal);
-  const char* planner = std::getenv("AUTHORS_PLANNER");
-  const char* params = std::getenv("AUTHORS_PARAMS");
-  const char* ref = std::getenv("AUTHORS_REF");
-  if (!planner) GTEST_SKIP() << "diagnostic: set AUTHORS_PLANNER to run it";
-  auto r = make_replanner(planner, nlohmann::json::parse(params ? params : "{}"));
-  SimulationOptions o;
-  if (const char* rays = std::getenv("AUTHORS_RAYS")) o.sensor_rays = std::atoi(rays);
-  if (std::getenv("AUTHORS_SENSOR")) o.sensor_pattern = RayPattern::authors;
-  const ReplanningProblem problem{&p.probability, &p.truth, p.start, p.goal};
-  const auto res = simulate(problem, *r, o);
-  const auto rp = *urabench::testing::load_authors_path("23429080_15", "dynamic", ref);
-  std::size_t k = 0;
-  while (k < std::min(rp.size(), res.path.size()) && rp[k] == res.path[k]) ++k;
-  std::cout << "cells " << res.path.size() << " vs " << rp.size() << " length "
-            << analysis::measure_path(res.path, res.reached_goal, p.start, p.goal, &p.truth).path_length
-            << " replans " << res.replans << " expanded " << res.expanded << " same " << k << "\n";
-  for (std::size_t i = k > 3 ? k - 3 : 0; i < k + 12; ++i) {
-    std::cout << i << ": ours " << (i < res.path.size() ? fmt::format("({},{})", res.path[i].x, res.path[i].y) : "-")
-              << " theirs " << (i < rp.size() ? fmt::format("({},{})", rp[i].x, rp[i].y) : "-") << "\n";
-  }
-}
 }  // namespace urabench::replanning

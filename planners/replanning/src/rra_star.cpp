@@ -9,7 +9,12 @@ using planners::search::kClosed;
 using planners::search::kNotQueued;
 
 nlohmann::json RraStarParams::to_json() const {
-  return {{"belief", to_string(belief.kind)}, {"belief_threshold", belief.threshold}, {"heuristic", to_string(heuristic)}};
+  return {{"belief", to_string(belief.kind)},
+          {"belief_threshold", belief.threshold},
+          {"heuristic", to_string(heuristic)},
+          {"diagonal_cost", diagonal_cost},
+          {"repair", repair_when_next_blocked ? "next_blocked" : "on_change"},
+          {"better_parent", f_only_better_parent ? "f_only" : "g_and_parent"}};
 }
 
 RraStarParams RraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
@@ -17,7 +22,12 @@ RraStarParams RraStarParams::with(const nlohmann::json& overrides, const std::st
   std::string belief_name = to_string(p.belief.kind), heuristic_name = to_string(p.heuristic);
   planners::ParamReader reader(overrides, planner);
   reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold, detail::kBeliefThresholdRange).read("heuristic", heuristic_name);
+  std::string repair = p.repair_when_next_blocked ? "next_blocked" : "on_change";
+  std::string parent = p.f_only_better_parent ? "f_only" : "g_and_parent";
+  reader.read("diagonal_cost", p.diagonal_cost, core::closed(1.0, 2.0)).read("repair", repair).read("better_parent", parent);
   reader.finish();
+  p.repair_when_next_blocked = detail::finish_choice(planner, "repair", repair, "on_change", "next_blocked");
+  p.f_only_better_parent = detail::finish_choice(planner, "better_parent", parent, "g_and_parent", "f_only");
   detail::finish_belief(planner, belief_name, p.belief);
   p.heuristic = detail::finish_heuristic(planner, heuristic_name);
   return p;
@@ -39,6 +49,8 @@ void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
   goal_ = goal;
   h_ = ReplanHeuristic{.kind = params_.heuristic, .goal = goal};
   expanded_ = 0;
+  repairs_ = 0;
+  model_.length_diagonal = params_.diagonal_cost;
   costs_.build(belief, model_);
   open_.clear();  // before the resize: the queue's ids index the previous grid
   g_.assign(belief.size(), kInfinity);
@@ -57,6 +69,12 @@ void RraStar::search() {
     const std::uint32_t p = open_.pop_leaving_hole();  // the first successor inserted fills it
     heap_pos_[p] = kClosed;
     ++expanded_;
+    // With f-only parents g(robot) may stay above the best f found for it: the authors stop when
+    // the robot cell comes off OPEN.
+    if (params_.f_only_better_parent && p == r) {
+      open_.fill_hole();
+      break;
+    }
     if (costs_.blocked(p)) continue;  // nothing enters p
     const int px = static_cast<int>(p % static_cast<std::uint32_t>(width_));
     const int py = static_cast<int>(p / static_cast<std::uint32_t>(width_));
@@ -65,6 +83,15 @@ void RraStar::search() {
       if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
       const auto s = static_cast<std::uint32_t>(ny * width_ + nx);
       const double gs = g_[p] + costs_.enter(p, step.diagonal());  // s -> p enters p
+      if (params_.f_only_better_parent && heap_pos_[s] >= 0) {
+        // The authors' rule for a cell on OPEN: compare f with its key, keep g.
+        const double hs = h_(robot_, core::Cell{nx, ny});
+        if (gs + hs < open_.key_of(s).f_value()) {
+          tree_.set_parent(s, p);
+          open_.push_or_update(s, planners::search::TotalFKey::of(gs + hs, static_cast<float>(hs), s));
+        }
+        continue;
+      }
       if (gs < g_[s]) {
         g_[s] = gs;
         tree_.set_parent(s, p);
@@ -93,17 +120,39 @@ void RraStar::cut_below(std::uint32_t v) {
   for (std::size_t k = begin; k < removed_.size(); ++k) tree_.detach(removed_[k]);
 }
 
+bool RraStar::next_cell_blocked() const {
+  const std::int32_t next = tree_.parent(index(robot_));
+  return next != SearchTree::kNone && belief_->blocked(static_cast<std::size_t>(next));
+}
+
 void RraStar::update(std::span<const std::uint32_t> changed) {
-  if (changed.empty()) return;
-  removed_.clear();
-  for (const std::uint32_t v : changed) {
-    const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, v);
-    const double new_straight = costs_.straight(v), new_diagonal = costs_.diagonal(v);
-    // Paths entering v got dearer: everything below v in the tree is no longer justified.
-    if (new_straight > old_straight || new_diagonal > old_diagonal) cut_below(v);
-    // Entering v got cheaper: v's expansion is out of date.
-    if (new_straight < old_straight || new_diagonal < old_diagonal) reopen(v);
+  if (!params_.repair_when_next_blocked) {
+    if (changed.empty()) return;
+    removed_.clear();
+    for (const std::uint32_t v : changed) {
+      const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, v);
+      const double new_straight = costs_.straight(v), new_diagonal = costs_.diagonal(v);
+      // Paths entering v got dearer: everything below v in the tree is no longer justified.
+      if (new_straight > old_straight || new_diagonal > old_diagonal) cut_below(v);
+      // Entering v got cheaper: v's expansion is out of date.
+      if (new_straight < old_straight || new_diagonal < old_diagonal) reopen(v);
+    }
+    resume();
+    return;
   }
+  // The authors' rule: what was sensed costs what it costs now for every later expansion, but
+  // the tree is cut only below the next cell of the path, and only when that cell is blocked;
+  // the new path may run into another sensed obstacle at once, and is then repaired again.
+  for (const std::uint32_t v : changed) costs_.refresh(*belief_, v);
+  while (next_cell_blocked()) {
+    removed_.clear();
+    cut_below(static_cast<std::uint32_t>(tree_.parent(index(robot_))));
+    resume();
+  }
+}
+
+void RraStar::resume() {
+  ++repairs_;
   // Closed cells next to the removed region expand again, so that the region is searched anew.
   for (const std::uint32_t s : removed_) {
     const int sx = static_cast<int>(s % static_cast<std::uint32_t>(width_));

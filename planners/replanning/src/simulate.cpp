@@ -43,6 +43,7 @@ nlohmann::json ReplanningResult::to_json() const {
           {"replans", replans},
           {"sensor_replans", sensor_replans},
           {"tree_resets", tree_resets},
+          {"repairs", repairs},
           {"expanded", expanded},
           {"initial_expanded", initial_expanded},
           {"replan_expanded", replan_expanded},
@@ -132,7 +133,9 @@ ReplanningResult simulate(const ReplanningProblem& problem, Replanner& replanner
     }
   }
   result.tree_resets = replanner.tree_resets();
-  result.replans = result.sensor_replans + result.tree_resets;
+  result.repairs = replanner.repairs();
+  result.replans = options.authors_counting ? replanner.authors_replans(result.sensor_replans, result.tree_resets)
+                                            : result.sensor_replans + result.tree_resets;
   result.expanded = replanner.expansions();
   result.replan_expanded = result.expanded - result.initial_expanded;
   if (options.keep_final_belief) result.final_belief = std::move(belief);

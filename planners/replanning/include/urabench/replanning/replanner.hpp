@@ -43,6 +43,16 @@ class Replanner {
   // expanded), and URD*'s tree resets.
   virtual std::uint64_t expansions() const = 0;
   virtual std::uint64_t tree_resets() const { return 0; }
+  // Searches run to repair the plan since initialise (RRA*'s count; 0 where the replanner does
+  // not keep one). With repair = "next_blocked" RRA* repairs less often than the sensor changes
+  // cells, and the authors' RRA* reports these repairs as its replans.
+  virtual std::uint64_t repairs() const { return 0; }
+  // The run's replans as the authors' code of this planner counted them, from the run loop's own
+  // counts: their D* Lite and URD* count moves at which the sensor revealed a change, plus URD*'s
+  // resets (the loop's count, the default); their RRA* counts its repairs.
+  virtual std::uint64_t authors_replans(std::uint64_t sensor_replans, std::uint64_t resets) const {
+    return sensor_replans + resets;
+  }
   // Peak memory of the planner's search state since initialise (per-cell arrays, queues, edge
   // costs; not the belief, which the run loop owns), for the <= 32 bytes-per-cell budget.
   virtual std::size_t workspace_bytes() const = 0;

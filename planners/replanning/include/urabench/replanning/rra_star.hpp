@@ -23,9 +23,23 @@ namespace urabench::replanning {
 struct RraStarParams {
   BeliefSpec belief{BeliefKind::free, 0.5f};  // the authors ran RRA* on an all-free belief
   ReplanHeuristic::Kind heuristic = ReplanHeuristic::Kind::octile;
+  // The authors' RRA* (RRA.py), each switch on its own; the defaults are the paper's reading.
+  // diagonal_cost: a diagonal move's cost, in [1, 2]; sqrt(2) is its length, the authors' 1
+  // (their linkCostGrabber returns 1 for every free cell).
+  double diagonal_cost = core::kSqrt2;
+  // repair: "on_change" repairs the tree whenever the sensor changes a cell; "next_blocked" (the
+  // authors') takes every sensed cost at once for later expansions but keeps following the
+  // current path, and cuts the tree only below the next cell of the path when that cell is a
+  // sensed obstacle (again, without moving, while the new path's next cell is one).
+  bool repair_when_next_blocked = false;
+  // better_parent: "g_and_parent" (the paper); "f_only" (the authors'): a cell already on OPEN
+  // that finds a better parent takes the parent and the better f as its key, but keeps its g, so
+  // its descendants are costed from the old g. The resumed search then stops when the robot cell
+  // is taken off OPEN, as theirs does.
+  bool f_only_better_parent = false;
 
   nlohmann::json to_json() const;
-  // Keys: belief, belief_threshold, heuristic.
+  // Keys: belief, belief_threshold, heuristic, diagonal_cost, repair, better_parent.
   RraStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
 };
 
@@ -43,6 +57,9 @@ class RraStar final : public Replanner {
   std::vector<core::Cell> current_path() const override;
   double current_cost() const override { return g_[index(robot_)]; }
   std::uint64_t expansions() const override { return expanded_; }
+  // Repairs of the tree since initialise (the authors' RRA* counts these as its replans).
+  std::uint64_t repairs() const override { return repairs_; }
+  std::uint64_t authors_replans(std::uint64_t, std::uint64_t) const override { return repairs_; }
   std::size_t workspace_bytes() const override;
 
  private:
@@ -51,6 +68,9 @@ class RraStar final : public Replanner {
   void search();
   void reopen(std::uint32_t s);
   void cut_below(std::uint32_t v);
+  // Reopens the closed cells around removed_, re-keys OPEN for the robot and searches; one repair.
+  void resume();
+  bool next_cell_blocked() const;
 
   std::string name_;
   RraStarParams params_;
@@ -69,6 +89,7 @@ class RraStar final : public Replanner {
   planners::search::IndexedHeap<planners::search::TotalFKey, std::less<planners::search::TotalFKey>, 4> open_;
   std::vector<std::uint32_t> removed_;  // reused buffer
   std::uint64_t expanded_ = 0;
+  std::uint64_t repairs_ = 0;
 };
 
 }  // namespace urabench::replanning

@@ -39,6 +39,10 @@ struct SimulationOptions {
   int sensor_rays = 500;    // the paper; the authors' D* Lite used 300
   RayPattern sensor_pattern = RayPattern::urabench;  // "authors": their ray angles, end points, Bresenham
   std::uint64_t max_steps = 0;  // 0: 10 * (width + height)
+  // How `replans` is counted: false (urabench, "urabench"): moves at which the sensor changed a
+  // cell, plus tree resets; true ("authors"): as the authors' code of the replanner counted
+  // (Replanner::authors_replans: RRA*'s repairs, the loop's count for D* Lite and URD*).
+  bool authors_counting = false;
   bool keep_final_belief = false;
   bool keep_replan_times = false;
   // Called after the initial plan and after every replan; may throw to stop the run.
@@ -55,6 +59,7 @@ struct ReplanningResult {
   std::uint64_t replans = 0;         // moves at which the sensor changed a cell, plus tree resets
   std::uint64_t sensor_replans = 0;  // of which: moves at which the sensor changed a cell
   std::uint64_t tree_resets = 0;     // URD* only
+  std::uint64_t repairs = 0;         // RRA*: repair searches (Replanner::repairs)
   std::uint64_t expanded = 0;        // total, initial plan included
   std::uint64_t initial_expanded = 0;
   std::uint64_t replan_expanded = 0;
