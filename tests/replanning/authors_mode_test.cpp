@@ -186,11 +186,10 @@ TEST(AuthorsMode, RraStarPaperReadingDiffersFromTheAuthors) {
     report(("rrastar " + params.dump()).c_str(), t, *ref, without_repeats(*ref_path).size());
     EXPECT_GT(std::abs(t.length - length), 0.01 * length) << params.dump();
   }
-  // Without f-only parents the trajectory is the same, but it takes 408 repairs, not their 397.
-  const nlohmann::json no_f_only = {{"diagonal_cost", 1.0}, {"repair", "next_blocked"}, {"heuristic", "euclidean"}};
-  SimulationOptions o = authors_sensor(500);
-  o.authors_counting = true;
-  const Traverse t = run(p, "rrastar", no_f_only, without_repeats(*ref_path), o);
+  // Counted as urabench counts (moves at which the sensor changed a cell), their run makes 408
+  // replans, not their 397 repairs.
+  const Traverse t = run(p, "rrastar", kRraStarAuthors, without_repeats(*ref_path), authors_sensor(500));
+  EXPECT_EQ(t.first_difference, without_repeats(*ref_path).size());
   EXPECT_NE(t.result.replans, ref->at("replans").get<std::uint64_t>());
 }
 
