@@ -24,13 +24,18 @@ replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
       .read("max_steps", o.max_steps, core::closed<std::uint64_t>(0, 100'000'000));
   std::string pattern = replanning::to_string(o.sensor_pattern);
   std::string counting = o.authors_counting ? "authors" : "urabench";
-  reader.read("sensor_pattern", pattern).read("counting", counting);
+  std::string writes = o.sensor_obstacles_only ? "obstacles" : "all";
+  reader.read("sensor_pattern", pattern).read("counting", counting).read("sensor_writes", writes);
   reader.finish();
   o.sensor_pattern = replanning::parse_ray_pattern(pattern);
   if (counting != "urabench" && counting != "authors") {
     throw core::InputError(fmt::format("simulation: counting must be \"urabench\" or \"authors\", got \"{}\"", counting));
   }
   o.authors_counting = counting == "authors";
+  if (writes != "all" && writes != "obstacles") {
+    throw core::InputError(fmt::format("simulation: sensor_writes must be \"all\" or \"obstacles\", got \"{}\"", writes));
+  }
+  o.sensor_obstacles_only = writes == "obstacles";
   return o;
 }
 

@@ -7,6 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+#include <iomanip>
 #include <iostream>
 
 #include "authors_reference.hpp"
@@ -43,7 +47,7 @@ Traverse run(const urabench::testing::AuthorsProblem& p, const std::string& plan
 }
 
 void report(const char* what, const Traverse& t, const nlohmann::json& ref, std::size_t authors_cells) {
-  std::cout << what << ": urabench " << t.result.path.size() << " cells, length " << t.length << ", replans "
+  std::cout << std::setprecision(9) << what << ": urabench " << t.result.path.size() << " cells, length " << t.length << ", replans "
             << t.result.replans << ", expanded " << t.result.expanded << "; authors " << authors_cells
             << " cells, length " << ref.at("path_length").get<double>() << ", replans " << ref.at("replans")
             << "; same trajectory for the first " << t.first_difference << " cells\n";
@@ -205,6 +209,90 @@ TEST(AuthorsMode, RraStarSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(defaults.at("diagonal_cost").get<double>(), std::sqrt(2.0));
   EXPECT_EQ(defaults.at("repair"), "on_change");
   EXPECT_EQ(defaults.at("better_parent"), "g_and_parent");
+}
+
+// The authors' URD* (URD.py): their u(s) and gamma measured from the original start (or the last
+// reset); their tree: eps never in the priority, every reached cell in the tree, a backward step
+// charged with the robot-side cell's 1 - M; the tree taken as built (rhs = g, nothing queued);
+// D* Lite repairs and the robot's moves on step costs only (1, 1.1, obstacles infinite), rhs to
+// infinity after an obstacle, their keys and move order, no bound on re-expansions; resets on
+// their two-step oscillation test only. Their sensor writes only obstacles, 500 rays.
+const nlohmann::json kUrdStarAuthors = {
+    {"heuristic", "authors"},          {"heuristic_origin", "start"},   {"stall_steps", 0},
+    {"reset_rule", "authors"},         {"rhs_after_obstacle", "infinity"}, {"tie_breaking", "authors"},
+    {"bounded_reexpansion", false},    {"tree_seed", "as_built"},       {"repair_costs", "steps"},
+    {"tree_cells", "reached"},         {"tree_step_cost", "reached_cell"}, {"epsilon0", 1.0}};
+
+SimulationOptions urd_authors_sensor() {
+  SimulationOptions o = authors_sensor(500);
+  o.sensor_obstacles_only = true;
+  o.authors_counting = true;
+  return o;
+}
+
+// Closest match reached: the same number of cells (402) and the same length, with 393 of the 402
+// trajectory cells equal (from cell 34 on, runs of equally long straight/diagonal orders differ,
+// the queue's order among equal keys as for D* Lite). Open: their pass loop reads as 8 passes
+// (eps counts down from 6.2 while the priority stays g + d - 1000 M), which is
+// tree_passes = "authors"; that gives the same first 197 cells but ends at 368 cells (-8.5 %).
+// A single pass (epsilon0 = 1), as here, matches their totals; docs/deviations.md.
+TEST(AuthorsMode, UrdStarMatchesTheAuthorsTraverse) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "URD");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "URD");
+  ASSERT_TRUE(ref && ref_path) << "URD_0.json missing beside probability.npy";
+  ASSERT_TRUE(ref->at("success").get<bool>());
+  ASSERT_EQ(ref_path->size(), ref->at("path_cells").get<std::size_t>());
+  const Traverse t = run(p, "urdstar", kUrdStarAuthors, *ref_path, urd_authors_sensor());
+  report("urdstar authors", t, *ref, ref_path->size());
+  show_divergence(t, *ref_path, p.truth);
+  ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
+  const double cells = static_cast<double>(ref_path->size()), length = ref->at("path_length").get<double>();
+  EXPECT_NEAR(static_cast<double>(t.result.path.size()), cells, 0.01 * cells);
+  EXPECT_NEAR(t.length, length, 0.01 * length);
+  const double replans = ref->at("replans").get<double>();
+  EXPECT_NEAR(static_cast<double>(t.result.replans), replans, 0.01 * replans);
+  EXPECT_GE(t.first_difference, 30u);
+  std::size_t equal = 0;
+  for (std::size_t i = 0; i < std::min(t.result.path.size(), ref_path->size()); ++i) equal += t.result.path[i] == (*ref_path)[i] ? 1 : 0;
+  EXPECT_GE(static_cast<double>(equal), 0.95 * cells);
+}
+
+// The paper's reading, and the authors' mode with the paper's tree (real ARA* passes), stay far
+// from their run: the check above can fail.
+TEST(AuthorsMode, UrdStarPaperReadingDiffersFromTheAuthors) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "URD");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "URD");
+  ASSERT_TRUE(ref && ref_path);
+  const double length = ref->at("path_length").get<double>();
+  nlohmann::json ara_tree = kUrdStarAuthors;
+  ara_tree.erase("epsilon0");
+  for (const auto& [what, params, options] : {std::tuple{"paper", nlohmann::json::object(), SimulationOptions{}},
+                                              std::tuple{"authors, ARA* tree", ara_tree, urd_authors_sensor()}}) {
+    const Traverse t = run(p, "urdstar", params, *ref_path, options);
+    report((std::string("urdstar ") + what).c_str(), t, *ref, ref_path->size());
+    EXPECT_GT(std::abs(t.length - length), 0.01 * length) << what;
+  }
+}
+
+TEST(AuthorsMode, UrdStarSwitchesAreCheckedAndRecorded) {
+  for (const auto& [key, bad] : std::vector<std::pair<std::string, std::string>>{
+           {"heuristic_origin", "goal"}, {"reset_rule", "never"}, {"tree_seed", "none"}, {"repair_costs", "free"},
+           {"tree_passes", "many"}, {"tree_cells", "all"}, {"tree_step_cost", "both"}, {"rhs_after_obstacle", "zero"}}) {
+    EXPECT_THROW(make_replanner("urdstar", {{key, bad}}), core::InputError) << key;
+  }
+  EXPECT_THROW(make_replanner("urdstar", {{"repair_costs", "steps"}, {"straight_step", 2.0}}), core::InputError);
+  const auto params = make_replanner("urdstar", kUrdStarAuthors)->parameters();
+  for (const auto& [key, value] : kUrdStarAuthors.items()) EXPECT_EQ(params.at(key), value) << key;
+  const auto defaults = make_replanner("urdstar")->parameters();
+  EXPECT_EQ(defaults.at("heuristic_origin"), "robot");
+  EXPECT_EQ(defaults.at("reset_rule"), "urabench");
+  EXPECT_EQ(defaults.at("tree_seed"), "repaired");
+  EXPECT_EQ(defaults.at("repair_costs"), "belief");
+  EXPECT_EQ(defaults.at("tree_passes"), "ara");
+  EXPECT_EQ(defaults.at("tree_cells"), "expanded");
+  EXPECT_EQ(defaults.at("tree_step_cost"), "entered_cell");
 }
 
 // The authors' ray pattern, worked by hand from their castRays/bresenham: 5 rays are numpy's

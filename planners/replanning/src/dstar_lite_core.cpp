@@ -19,7 +19,7 @@ void DStarLiteCore::initialise(int width, int height, Cell start, Cell goal, con
                                const ReplanHeuristic& heuristic) {
   width_ = width;
   height_ = height;
-  start_ = last_ = start;
+  start_ = last_ = origin_ = start;
   goal_ = goal;
   goal_i_ = index(goal);
   costs_ = costs;
@@ -45,7 +45,7 @@ DStarLiteCore::TreeWorkspace DStarLiteCore::lend_tree_workspace() {
   return {g_, heap_pos_, marks_};
 }
 
-void DStarLiteCore::seed_from_tree() {
+void DStarLiteCore::seed_from_tree(bool as_built) {
   // The borrowed positions and marks are D* Lite's queue index, CLOSED and INCONS again.
   std::fill(heap_pos_.begin(), heap_pos_.end(), planners::search::kNotQueued);
   std::fill(marks_.begin(), marks_.end(), 0);
@@ -55,6 +55,11 @@ void DStarLiteCore::seed_from_tree() {
   merge_pending_ = false;
   km_ = 0.0;
   last_ = start_;
+  if (as_built) {
+    std::copy(g_.begin(), g_.end(), rhs_.begin());
+    rhs_[goal_i_] = g_[goal_i_] = 0.0;
+    return;
+  }
   for (std::uint32_t i = 0; i < g_.size(); ++i) {
     rhs_[i] = i == goal_i_ ? 0.0 : best_successor(i);
     if (g_[i] != rhs_[i]) open_.push(i, key(i));
@@ -75,7 +80,7 @@ DStarKey DStarLiteCore::key(std::uint32_t s) const {
   const double m = std::min(g_[s], rhs_[s]);
   if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), s);
   const Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
-  const double h = h_.evaluate(start_, c, start_goal_distance_);
+  const double h = h_.evaluate(h_from(), c, start_goal_distance_);
   return DStarKey::of(authors_keys_ ? (m + km_) + h : (m + h) + km_, static_cast<float>(m), s);
 }
 
@@ -83,8 +88,9 @@ DStarKey DStarLiteCore::start_key() const {
   const std::uint32_t s = index(start_);
   const double m = std::min(g_[s], rhs_[s]);
   if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), s);
-  // The same sum as key(s) with h = 0 (in either order).
-  return DStarKey::of(authors_keys_ ? (m + km_) + 0.0 : (m + 0.0) + km_, static_cast<float>(m), s);
+  // The same sum as key(s) with h = 0 (in either order), or h(origin, start).
+  const double h = fixed_origin_ ? h_.evaluate(origin_, start_, start_goal_distance_) : 0.0;
+  return DStarKey::of(authors_keys_ ? (m + km_) + h : (m + h) + km_, static_cast<float>(m), s);
 }
 
 double DStarLiteCore::best_successor(std::uint32_t s) const {
@@ -209,7 +215,7 @@ void DStarLiteCore::expand_until_start_consistent() {
 }
 
 void DStarLiteCore::begin_cost_changes() {
-  km_ += h_(last_, start_);
+  km_ += fixed_origin_ ? h_.evaluate(origin_, start_, start_goal_distance_) : h_(last_, start_);
   last_ = start_;
 }
 
@@ -238,7 +244,7 @@ void DStarLiteCore::set_heuristic(const ReplanHeuristic& heuristic) {
   // loop corrects when it pops the cell (k_old < k_new): no need to re-key the whole queue.
   const bool keys_stay_lower_bounds = heuristic.dominates(h_);
   h_ = heuristic;
-  start_goal_distance_ = h_.goal_distance(start_);
+  start_goal_distance_ = h_.goal_distance(h_from());
   merge_pending_ = true;
   if (!keys_stay_lower_bounds) open_.rebuild([&](std::uint32_t s) { return key(s); });
 }

@@ -118,6 +118,7 @@ std::size_t RayCastSensor::scan(Cell robot, const core::BinaryGrid& ground_truth
                                 std::vector<std::uint32_t>& changed) const {
   const std::size_t before = changed.size();
   cast(robot, ground_truth, [&](std::uint32_t i, bool traversable) {
+    if (obstacles_only_ && traversable) return;
     if (belief.reveal(i, traversable)) changed.push_back(i);
   });
   return changed.size() - before;
@@ -133,6 +134,7 @@ std::size_t RayCastSensor::scan(Cell robot, const core::BinaryGrid& ground_truth
     if (seen[i]) return;
     seen[i] = 1;
     ++newly_seen;
+    if (obstacles_only_ && traversable) return;
     if (belief.reveal(i, traversable)) changed.push_back(i);
   });
   return changed.size() - before;

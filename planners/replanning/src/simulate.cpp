@@ -58,7 +58,8 @@ nlohmann::json ReplanningResult::to_json() const {
 
 ReplanningResult simulate(const ReplanningProblem& problem, Replanner& replanner, const SimulationOptions& options) {
   validate(problem);
-  const RayCastSensor sensor(options.sensor_radius, options.sensor_rays, options.sensor_pattern);
+  RayCastSensor sensor(options.sensor_radius, options.sensor_rays, options.sensor_pattern);
+  sensor.set_obstacles_only(options.sensor_obstacles_only);
   const core::BinaryGrid& truth = *problem.ground_truth;
   const int w = truth.width(), h = truth.height();
   const std::uint64_t max_steps = options.max_steps > 0 ? options.max_steps : 10ull * static_cast<std::uint64_t>(w + h);

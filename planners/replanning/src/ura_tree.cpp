@@ -31,7 +31,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
   const auto priority_at = [&](std::uint32_t i, int x, int y) {
     const double dx = x - target.x, dy = y - target.y;
     const double hv = std::sqrt(dx * dx + dy * dy) - params.alpha * belief.probability(i);
-    return TotalFKey::of(g[i] + eps * hv, static_cast<float>(hv), i);
+    return TotalFKey::of(g[i] + (params.epsilon_in_priority ? eps : 1.0) * hv, static_cast<float>(hv), i);
   };
   const auto priority = [&](std::uint32_t i) {
     const auto uw = static_cast<std::uint32_t>(w);
@@ -53,7 +53,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
       const int sy = static_cast<int>(s / static_cast<std::uint32_t>(w));
       const double gs = g[s];
       core::for_each_neighbour_index(s, sx, sy, w, h, [&](std::uint32_t q, core::Step step) __attribute__((always_inline)) {
-        const double gq = gs + costs.enter(s, step.diagonal());
+        const double gq = gs + costs.enter(params.charge_reached_cell ? q : s, step.diagonal());
         if (!(gq < g[q])) return;
         g[q] = gq;
         if (!(mark[q] & kClosedInPass)) {
@@ -77,7 +77,7 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
     incons_.clear();
     open_.rebuild(priority);
   }
-  for (std::size_t i = 0; i < g.size(); ++i) {
+  for (std::size_t i = 0; i < g.size() && params.expanded_only; ++i) {
     if (!(mark[i] & kExpanded)) g[i] = kInfinity;
   }
   open_.clear();

@@ -24,6 +24,15 @@ nlohmann::json UrdStarParams::to_json() const {
           {"gamma_increment", gamma_increment},
           {"stall_steps", stall_steps},
           {"detect_oscillation", detect_oscillation},
+          {"heuristic_origin", heuristic_from_start ? "start" : "robot"},
+          {"rhs_after_obstacle", rhs_infinite_after_obstacle ? "infinity" : "best_successor"},
+          {"tie_breaking", authors_ties ? "authors" : "urabench"},
+          {"tree_seed", tree_as_built ? "as_built" : "repaired"},
+          {"reset_rule", authors_reset_rule ? "authors" : "urabench"},
+          {"tree_passes", tree.epsilon_in_priority ? "ara" : "authors"},
+          {"tree_cells", tree.expanded_only ? "expanded" : "reached"},
+          {"tree_step_cost", tree.charge_reached_cell ? "reached_cell" : "entered_cell"},
+          {"repair_costs", repair_step_costs ? "steps" : "belief"},
           {"bounded_reexpansion", bounded_reexpansion},
           {"check_invariants", check_invariants}};
 }
@@ -48,7 +57,33 @@ UrdStarParams UrdStarParams::with(const nlohmann::json& overrides, const std::st
       .read("stall_steps", p.stall_steps)  // any count: 0 disables
       .read("detect_oscillation", p.detect_oscillation).read("bounded_reexpansion", p.bounded_reexpansion)
       .read("check_invariants", p.check_invariants);
+  std::string origin = p.heuristic_from_start ? "start" : "robot";
+  std::string rhs_rule = p.rhs_infinite_after_obstacle ? "infinity" : "best_successor";
+  std::string ties = p.authors_ties ? "authors" : "urabench";
+  std::string seed = p.tree_as_built ? "as_built" : "repaired";
+  std::string repair_costs = p.repair_step_costs ? "steps" : "belief";
+  reader.read("heuristic_origin", origin).read("rhs_after_obstacle", rhs_rule).read("tie_breaking", ties);
+  std::string passes = p.tree.epsilon_in_priority ? "ara" : "authors";
+  std::string tree_cells = p.tree.expanded_only ? "expanded" : "reached";
+  std::string tree_step = p.tree.charge_reached_cell ? "reached_cell" : "entered_cell";
+  std::string reset_rule = p.authors_reset_rule ? "authors" : "urabench";
+  reader.read("reset_rule", reset_rule);
+  reader.read("tree_seed", seed).read("repair_costs", repair_costs).read("tree_passes", passes).read("tree_cells", tree_cells)
+      .read("tree_step_cost", tree_step);
   reader.finish();
+  p.authors_reset_rule = detail::finish_choice(planner, "reset_rule", reset_rule, "urabench", "authors");
+  p.tree.charge_reached_cell = detail::finish_choice(planner, "tree_step_cost", tree_step, "entered_cell", "reached_cell");
+  p.tree.epsilon_in_priority = !detail::finish_choice(planner, "tree_passes", passes, "ara", "authors");
+  p.tree.expanded_only = !detail::finish_choice(planner, "tree_cells", tree_cells, "expanded", "reached");
+  p.tree_as_built = detail::finish_choice(planner, "tree_seed", seed, "repaired", "as_built");
+  p.repair_step_costs = detail::finish_choice(planner, "repair_costs", repair_costs, "belief", "steps");
+  // The step model's straight move costs 1 (CostModel::Kind::length), as the authors' does.
+  if (p.repair_step_costs && p.straight_step != 1.0) {
+    throw core::InputError(planner + ": repair_costs = \"steps\" needs straight_step = 1");
+  }
+  p.rhs_infinite_after_obstacle = detail::finish_choice(planner, "rhs_after_obstacle", rhs_rule, "best_successor", "infinity");
+  p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "urabench", "authors");
+  p.heuristic_from_start = detail::finish_choice(planner, "heuristic_origin", origin, "robot", "start");
   detail::finish_belief(planner, belief_name, p.belief);
   p.heuristic = detail::finish_heuristic(planner, heuristic_name);
   planners::check_ara_passes(p.tree.epsilon0, p.tree.epsilon_step, planner);
@@ -69,21 +104,34 @@ void UrdStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
   gamma_ = params_.gamma0;
   reset_since_gamma_change_ = false;
   replans_ = resets_ = tree_expanded_ = 0;
+  moves_ = 0;
+  last_three_.fill(start);
   core_base_ = core_.expanded();
   costs_.build(belief, model_);
+  if (params_.repair_step_costs) {
+    CostModel steps{CostModel::Kind::length};
+    steps.length_diagonal = params_.diagonal_step;
+    step_costs_.build(belief, steps);
+  }
   build_tree(start);
 }
 
-void UrdStar::build_tree(core::Cell from) {
+void UrdStar::build_tree(core::Cell from, double km) {
   robot_ = from;
   visited_.assign(belief_->size(), false);  // n / 8 bytes, once per reset (each rebuilds a tree, O(n))
   visited_[static_cast<std::size_t>(from.y) * static_cast<std::size_t>(belief_->width()) + static_cast<std::size_t>(from.x)] = true;
   moves_without_new_cell_ = 0;
   recent_count_ = 0;
-  core_.initialise(belief_->width(), belief_->height(), from, goal_, &costs_, heuristic());
+  core_.set_fixed_origin(params_.heuristic_from_start);
+  core_.set_rhs_infinite_after_increase(params_.rhs_infinite_after_obstacle);
+  core_.set_authors_move_order(params_.authors_ties);
+  core_.set_authors_keys(params_.authors_ties);
+  core_.initialise(belief_->width(), belief_->height(), from, goal_, params_.repair_step_costs ? &step_costs_ : &costs_,
+                   heuristic());
   core_.set_bounded_reexpansion(params_.bounded_reexpansion);
   tree_expanded_ += ura_.build(*belief_, costs_, from, goal_, params_.tree, core_.lend_tree_workspace());
-  core_.seed_from_tree();
+  core_.seed_from_tree(params_.tree_as_built);
+  core_.set_km(km);
   search();  // Algorithm 3 line 5: ComputeShortestPath from the URA* tree
 }
 
@@ -110,21 +158,27 @@ void UrdStar::move_to(core::Cell robot) {
   recent_[0] = robot;
   recent_count_ = std::min<std::uint32_t>(recent_count_ + 1, 4);
   robot_ = robot;
+  ++moves_;
+  last_three_ = {robot, last_three_[0], last_three_[1]};
   core_.move_start(robot);
 }
 
 std::size_t UrdStar::workspace_bytes() const {
-  return core_.bytes() + ura_.bytes() + costs_.bytes() + visited_.capacity() / 8;
+  return core_.bytes() + ura_.bytes() + costs_.bytes() + step_costs_.bytes() + visited_.capacity() / 8;
 }
 
 bool UrdStar::stalled() const {
   if (params_.stall_steps > 0 && moves_without_new_cell_ >= params_.stall_steps) return true;
+  if (params_.authors_reset_rule) {
+    return params_.detect_oscillation && moves_ >= 3 && moves_ % 2 == 1 && last_three_[0] == last_three_[2];
+  }
   return params_.detect_oscillation && recent_count_ == 4 && recent_[0] == recent_[2] && recent_[1] == recent_[3] &&
          recent_[0] != recent_[1];
 }
 
-void UrdStar::count_replan() {
+void UrdStar::count_replan(bool sensor) {
   ++replans_;
+  if (params_.authors_reset_rule && !sensor) return;
   if (params_.gamma_period == 0 || replans_ % params_.gamma_period != 0) return;
   gamma_ = reset_since_gamma_change_ ? gamma_ / params_.gamma_divisor : gamma_ + params_.gamma_increment;
   reset_since_gamma_change_ = false;
@@ -136,16 +190,21 @@ void UrdStar::update(std::span<const std::uint32_t> changed) {
     core_.begin_cost_changes();
     for (const std::uint32_t v : changed) {
       const auto [old_straight, old_diagonal] = costs_.refresh(*belief_, v);
-      core_.cost_changed(v, old_straight, old_diagonal);
+      if (params_.repair_step_costs) {
+        const auto [old_step_straight, old_step_diagonal] = step_costs_.refresh(*belief_, v);
+        core_.cost_changed(v, old_step_straight, old_step_diagonal);
+      } else {
+        core_.cost_changed(v, old_straight, old_diagonal);
+      }
     }
-    count_replan();
+    count_replan(true);
     search();
   }
   if (stalled()) {
     ++resets_;
     reset_since_gamma_change_ = true;
-    count_replan();
-    build_tree(robot_);
+    count_replan(false);
+    build_tree(robot_, params_.authors_reset_rule ? core_.km() : 0.0);
   }
 }
 

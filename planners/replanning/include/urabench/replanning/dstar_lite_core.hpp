@@ -63,8 +63,11 @@ class DStarLiteCore {
   };
   TreeWorkspace lend_tree_workspace();
   // Takes g as the seed (infinity: not in the tree), recomputes every rhs from it and queues
-  // exactly the locally inconsistent cells; k_m restarts at 0 from the current start.
-  void seed_from_tree();
+  // exactly the locally inconsistent cells; k_m restarts at 0 from the current start. With
+  // as_built (the authors' URD.py, whose tree search writes rhs = g for every cell it reaches
+  // and leaves D* Lite's queue empty) rhs is set to g instead and nothing is queued: the tree
+  // stays as the tree search left it until the first cost change.
+  void seed_from_tree(bool as_built = false);
 
   void compute_shortest_path();
   // AD*'s CLOSED / INCONS bookkeeping (see the header comment); off by default (plain D* Lite).
@@ -84,9 +87,17 @@ class DStarLiteCore {
   // keys then tie as they do in their run more often; not the exact heap order (theirs breaks
   // ties by (x, y), ours by the cell index y * width + x).
   void set_authors_keys(bool on) noexcept { authors_keys_ = on; }
+  // The authors' URD* (URD.py CalculateHeuristic, ComputeKey, the kM update): the heuristic is
+  // measured from the start cell given to initialise (their original start, or the robot's cell
+  // at the last tree reset), not from the robot; the start's own key then carries h(origin,
+  // robot), and each batch of cost changes adds h(origin, robot) to k_m. Set before initialise.
+  void set_fixed_origin(bool on) noexcept { fixed_origin_ = on; }
+  // k_m, to carry it over a rebuild as the authors' URD.py does (their kM is never reset).
+  double km() const noexcept { return km_; }
+  void set_km(double km) noexcept { km_ = km; }
   void move_start(core::Cell robot) {
     start_ = robot;
-    start_goal_distance_ = h_.goal_distance(robot);
+    if (!fixed_origin_) start_goal_distance_ = h_.goal_distance(robot);
   }
   // Once before each batch of cost changes: k_m += h(s_last, s_start); s_last = s_start.
   void begin_cost_changes();
@@ -146,7 +157,10 @@ class DStarLiteCore {
   double km_ = 0.0;
   const EdgeCosts* costs_ = nullptr;
   ReplanHeuristic h_{};
-  double start_goal_distance_ = 0.0;  // h_.goal_distance(start_), kept with start_ and h_
+  double start_goal_distance_ = 0.0;  // h_.goal_distance(h_from()), kept with start_ and h_
+  bool fixed_origin_ = false;
+  core::Cell origin_{};  // with fixed_origin_: where h is measured from
+  core::Cell h_from() const noexcept { return fixed_origin_ ? origin_ : start_; }
   std::vector<double> g_, rhs_;
   planners::search::PositionArray heap_pos_;
   planners::search::IndexedHeap<DStarKey, std::less<DStarKey>, 4> open_;

@@ -30,6 +30,11 @@ class RayCastSensor {
   // Throws core::InputError for radius < 0 or rays < 1.
   RayCastSensor(int radius = 100, int rays = 500, RayPattern pattern = RayPattern::urabench);
 
+  // The authors' D* Lite and URD* write only the obstacles a ray finds (their free-cell branch
+  // compares against a colour their belief never holds); a free cell keeps its belief, though it
+  // counts as observed. Default: every observed cell gets its true state.
+  void set_obstacles_only(bool on) noexcept { obstacles_only_ = on; }
+
   int radius() const noexcept { return radius_; }
   int rays() const noexcept { return rays_; }
 
@@ -57,6 +62,7 @@ class RayCastSensor {
   int radius_;
   int rays_;
   RayPattern pattern_ = RayPattern::urabench;
+  bool obstacles_only_ = false;
   std::vector<double> authors_cos_, authors_sin_;  // radius * cos, radius * sin of their angles
   // Ray r covers offsets_[ray_begin_[r] .. ray_begin_[r + 1]), origin first; computed once.
   std::vector<Cell> offsets_;

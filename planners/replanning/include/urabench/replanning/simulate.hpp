@@ -38,6 +38,9 @@ struct SimulationOptions {
   int sensor_radius = 100;  // cells (the paper)
   int sensor_rays = 500;    // the paper; the authors' D* Lite used 300
   RayPattern sensor_pattern = RayPattern::urabench;  // "authors": their ray angles, end points, Bresenham
+  // false ("all"): every observed cell gets its true state; true ("obstacles", the authors' D* Lite
+  // and URD*): only the obstacles found (RayCastSensor::set_obstacles_only).
+  bool sensor_obstacles_only = false;
   std::uint64_t max_steps = 0;  // 0: 10 * (width + height)
   // How `replans` is counted: false (urabench, "urabench"): moves at which the sensor changed a
   // cell, plus tree resets; true ("authors"): as the authors' code of the replanner counted

@@ -27,6 +27,17 @@ struct UraTreeParams {
   double alpha = 1000.0;     // the authors' constant
   double epsilon0 = 6.2;     // the authors' first epsilon
   double epsilon_step = 0.8; // the authors' decrease per pass
+  // The authors' URD.py Initialize, two switches (both true: the paper's reading):
+  // epsilon_in_priority = false: eps only counts the passes down (8 from 6.2 by 0.8, as theirs),
+  // every pass keys with eps = 1: g + d(s, target) - alpha M(s);
+  bool epsilon_in_priority = true;
+  // expanded_only = false: every cell the search reached keeps its g (the OPEN frontier too),
+  // as their tree writes g and rhs when a cell is reached; true: only expanded cells.
+  bool expanded_only = true;
+  // charge_reached_cell = true (URD.py ImprovePath): a backward step from s to its neighbour q
+  // costs (1 - M(q)) + step, the robot-side cell's, where the paper's cost is the cell entered
+  // going forward, (1 - M(s)) + step. g(s) then includes s's own cost and not the goal's.
+  bool charge_reached_cell = false;
 };
 
 class UraTreeSearch {

@@ -40,13 +40,39 @@ struct UrdStarParams {
   double gamma_increment = 1.2;
   std::uint32_t stall_steps = 4;  // 0 disables
   bool detect_oscillation = true;
+  // heuristic_origin: "robot" (the paper: h and u(s) measured from the robot's cell) or "start"
+  // (the authors' URD.py: from the original start, or the robot's cell at the last tree reset;
+  // DStarLiteCore::set_fixed_origin).
+  bool heuristic_from_start = false;
+  // As D* Lite's switches of the same names (dstar_lite.hpp): the authors' URD.py shares their
+  // D* Lite's rhs-to-infinity repair and their key arithmetic and move order.
+  bool rhs_infinite_after_obstacle = false;  // rhs_after_obstacle: "best_successor" or "infinity"
+  bool authors_ties = false;                 // tie_breaking: "urabench" or "authors"
+  // tree_seed: "repaired" (the paper's Algorithm 3 line 5: D* Lite's first search starts from
+  // the URA* tree's g and makes it consistent) or "as_built" (URD.py: rhs = g, nothing queued;
+  // DStarLiteCore::seed_from_tree).
+  bool tree_as_built = false;
+  // repair_costs: "belief" (every search uses the tree's cost, (1 - M(target)) + step) or "steps"
+  // (URD.py: its D* Lite part and the robot's choice of move cost a move straight_step or
+  // diagonal_step and a sensed obstacle infinity; only the tree uses 1 - M).
+  bool repair_step_costs = false;
+  // reset_rule: "urabench" (stall_steps, and an A-B-A-B oscillation when detect_oscillation; a
+  // reset counts towards gamma_period like any replan; k_m restarts at 0) or "authors" (URD.py:
+  // reset when the robot is back on the cell it left two moves ago after an odd number of moves
+  // since the start - their two-step counter -, besides stall_steps; a reset is counted as a
+  // replan but gamma changes only at sensor replans; k_m is carried over).
+  bool authors_reset_rule = false;
+  // tree.epsilon_in_priority, tree.expanded_only and tree.charge_reached_cell (ura_tree.hpp)
+  // are read as tree_passes ("ara" / "authors"), tree_cells ("expanded" / "reached") and
+  // tree_step_cost ("entered_cell" / "reached_cell").
   // AD*'s rule against re-expansions under the inconsistent URD* heuristic (dstar_lite_core.hpp);
   // false gives plain D* Lite, which re-expands states up to tens of times (docs/deviations.md).
   bool bounded_reexpansion = true;
   bool check_invariants = false;  // debug: D* Lite invariants after every search (keys only when consistent)
 
   nlohmann::json to_json() const;
-  // Keys: the field names above, with the tree's as alpha, epsilon0, epsilon_step.
+  // Keys: the field names above, with the tree's as alpha, epsilon0, epsilon_step, and the
+  // string-valued switches under the names in their comments.
   UrdStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
 };
 
@@ -73,16 +99,17 @@ class UrdStar final : public Replanner {
 
  private:
   ReplanHeuristic heuristic() const;
-  void build_tree(core::Cell from);
+  void build_tree(core::Cell from, double km = 0.0);  // km: D* Lite's k_m after the rebuild
   void search();
   bool stalled() const;
-  void count_replan();
+  void count_replan(bool sensor);  // sensor: a sensor replan, not a reset
 
   std::string name_;
   UrdStarParams params_;
   CostModel model_{};
   const BeliefMap* belief_ = nullptr;
   EdgeCosts costs_;
+  EdgeCosts step_costs_;  // repair_costs = "steps" only: what the D* Lite core costs with
   UraTreeSearch ura_;  // runs in core_'s arrays
   DStarLiteCore core_;
   core::Cell goal_{}, robot_{};
@@ -94,6 +121,9 @@ class UrdStar final : public Replanner {
   std::uint32_t moves_without_new_cell_ = 0;
   std::array<core::Cell, 4> recent_{};
   std::uint32_t recent_count_ = 0;
+  // reset_rule = "authors": moves since initialise and the cell two moves back (not cleared by resets).
+  std::uint64_t moves_ = 0;
+  std::array<core::Cell, 3> last_three_{};
 };
 
 }  // namespace urabench::replanning
