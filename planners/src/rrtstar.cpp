@@ -9,6 +9,7 @@
 
 #include "urabench/core/bresenham.hpp"
 #include "urabench/core/error.hpp"
+#include "python_random.hpp"
 #include "urabench/planners/params.hpp"
 
 namespace urabench::planners {
@@ -16,9 +17,28 @@ namespace urabench::planners {
 using sampling::RrtTree;
 
 nlohmann::json RrtStarParams::to_json() const {
-  return {{"threshold", threshold},   {"step_size", step_size}, {"radius", radius},
-          {"iterations", iterations}, {"goal_bias", goal_bias}};
+  return {{"threshold", threshold},
+          {"step_size", step_size},
+          {"radius", radius},
+          {"iterations", iterations},
+          {"goal_bias", goal_bias},
+          {"sampling", sample_free_new ? "free_new" : "uniform"},
+          {"steering", steer_truncate ? "truncate" : "round"},
+          {"choose_parent", oldest_parent ? "oldest" : "cheapest"},
+          {"goal_connection", goal_any_distance ? "line_of_sight" : "radius"},
+          {"collision_line", tcod_line ? "tcod" : "urabench"},
+          {"random_stream", python_stream ? "python" : "urabench"}};
 }
+
+namespace {
+// A two-valued string parameter: false for `first`, true for `second`, else InputError.
+bool choice(const std::string& planner, const std::string& key, const std::string& value, const char* first,
+            const char* second) {
+  if (value == first) return false;
+  if (value == second) return true;
+  throw core::InputError(fmt::format("{}: {} must be \"{}\" or \"{}\", got \"{}\"", planner, key, first, second, value));
+}
+}  // namespace
 
 RrtStarParams RrtStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
   RrtStarParams p = *this;
@@ -29,7 +49,18 @@ RrtStarParams RrtStarParams::with(const nlohmann::json& overrides, const std::st
       .read("radius", p.radius, core::closed(1.0, 1e6))
       .read("iterations", p.iterations, core::closed<std::uint32_t>(0, 100'000'000))
       .read("goal_bias", p.goal_bias, core::closed(0.0, 1.0));
+  std::string sampling = p.sample_free_new ? "free_new" : "uniform", steering = p.steer_truncate ? "truncate" : "round";
+  std::string parent = p.oldest_parent ? "oldest" : "cheapest", goal = p.goal_any_distance ? "line_of_sight" : "radius";
+  std::string line = p.tcod_line ? "tcod" : "urabench", stream = p.python_stream ? "python" : "urabench";
+  reader.read("sampling", sampling).read("steering", steering).read("choose_parent", parent).read("goal_connection", goal)
+      .read("collision_line", line).read("random_stream", stream);
   reader.finish();
+  p.sample_free_new = choice(planner, "sampling", sampling, "uniform", "free_new");
+  p.steer_truncate = choice(planner, "steering", steering, "round", "truncate");
+  p.oldest_parent = choice(planner, "choose_parent", parent, "cheapest", "oldest");
+  p.goal_any_distance = choice(planner, "goal_connection", goal, "radius", "line_of_sight");
+  p.tcod_line = choice(planner, "collision_line", line, "urabench", "tcod");
+  p.python_stream = choice(planner, "random_stream", stream, "urabench", "python");
   if (!(p.radius >= p.step_size)) throw core::InputError(planner + ": radius must be >= step_size");
   return p;
 }
@@ -38,17 +69,58 @@ RrtStar::RrtStar(std::string name, RrtStarParams params) : name_(std::move(name)
 
 bool RrtStar::traversable(Cell c) const { return (*map_)[c] >= params_.threshold; }
 
+namespace {
+// libtcod's line (TCOD_line_init / TCOD_line_step, which tcod.los.bresenham walks), from `from` to
+// `to`, both included; stops early when visit returns false.
+template <class Visit>
+bool tcod_line(Cell from, Cell to, Visit&& visit) {
+  if (!visit(from)) return false;
+  const int sx = to.x > from.x ? 1 : (to.x < from.x ? -1 : 0), sy = to.y > from.y ? 1 : (to.y < from.y ? -1 : 0);
+  const int adx = std::abs(to.x - from.x), ady = std::abs(to.y - from.y);
+  Cell c = from;
+  if (adx > ady) {
+    int e = adx;
+    while (c.x != to.x) {
+      c.x += sx;
+      e -= 2 * ady;
+      if (e < 0) {
+        c.y += sy;
+        e += 2 * adx;
+      }
+      if (!visit(c)) return false;
+    }
+  } else {
+    int e = ady;
+    while (c.y != to.y) {
+      c.y += sy;
+      e -= 2 * adx;
+      if (e < 0) {
+        c.x += sx;
+        e += 2 * ady;
+      }
+      if (!visit(c)) return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
 bool RrtStar::line_free(Cell from, Cell to) const {
+  if (params_.tcod_line) return tcod_line(from, to, [&](Cell c) { return traversable(c); });
   return core::bresenham(from, to, [&](Cell c) { return traversable(c); });
 }
 
 // Moves from `from` towards `toward` by at most step_size, landing on a cell of the segment's
-// rounded end point (which stays inside the box spanned by the two cells, hence inside the map).
+// end point, rounded or (steering = "truncate") truncated; either stays inside the box spanned by
+// the two cells, hence inside the map.
 Cell RrtStar::steer(Cell from, Cell toward) const {
   const double dx = toward.x - from.x, dy = toward.y - from.y;
   const double d = std::sqrt(dx * dx + dy * dy);
   if (d <= params_.step_size) return toward;
   const double s = params_.step_size / d;
+  if (params_.steer_truncate) {  // int() of the absolute coordinates, which are >= 0
+    return {static_cast<int>(from.x + dx * s), static_cast<int>(from.y + dy * s)};
+  }
   return {from.x + static_cast<int>(std::lround(dx * s)), from.y + static_cast<int>(std::lround(dy * s))};
 }
 
@@ -61,6 +133,13 @@ std::int32_t RrtStar::choose_parent(Cell c, std::int32_t nearest) {
   index_.for_each_within(c, params_.radius, [&](std::int32_t id, double d2) {
     near_.emplace_back(tree_.cost(id) + std::sqrt(d2), id);
   });
+  if (params_.oldest_parent) {  // the first visible vertex in insertion order
+    std::sort(near_.begin(), near_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    for (const auto& [through, id] : near_) {
+      if (id == nearest || line_free(tree_.cell(id), c)) return id;
+    }
+    return nearest;
+  }
   std::sort(near_.begin(), near_.end());
   std::int32_t best = nearest;
   const double via_nearest = tree_.cost(nearest) + RrtTree::distance(tree_.cell(nearest), c);
@@ -129,15 +208,35 @@ PlanResult RrtStar::plan(const PlanningProblem& problem) {
     return result;
   }
   if (RrtTree::distance(start, goal) <= params_.radius && line_free(start, goal)) goal_candidates_.push_back(0);
+  // sampling = "free_new": how many traversable cells are not yet a vertex (the start is one).
+  std::size_t free_new_left = 0;
+  if (params_.sample_free_new) {
+    for (std::size_t i = 0; i < m.size(); ++i) free_new_left += m.at(i) >= params_.threshold ? 1 : 0;
+    --free_new_left;
+  }
 
   // Every iteration draws the same three numbers, so a run's first k iterations do not depend on
   // how many follow (more iterations never give a worse path for the same seed).
   std::mt19937_64 rng(problem.seed);
+  PythonRandom python(problem.seed);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
   std::uniform_int_distribution<int> ux(0, m.width() - 1), uy(0, m.height() - 1);
+  const auto draw_cell = [&]() -> Cell {
+    if (!params_.python_stream) return {ux(rng), uy(rng)};
+    const int x = python.randint(0, m.width() - 1);  // the x of their tuple is drawn first
+    return {x, python.randint(0, m.height() - 1)};
+  };
+  const auto draw_coin = [&] {
+    if (!params_.python_stream) return coin(rng);
+    return params_.goal_bias > 0.0 ? python.next_uint32() / 4294967296.0 : 1.0;
+  };
   for (std::uint32_t it = 0; it < params_.iterations; ++it) {
-    const bool to_goal = coin(rng) < params_.goal_bias;
-    const Cell uniform{ux(rng), uy(rng)};
+    const bool to_goal = draw_coin() < params_.goal_bias;
+    Cell uniform = draw_cell();
+    if (params_.sample_free_new && !to_goal) {
+      if (free_new_left == 0) break;  // their loop would never end
+      while (!traversable(uniform) || vertex_at_[m.index(uniform)] >= 0) uniform = draw_cell();
+    }
     const Cell sample = to_goal ? goal : uniform;
     const std::int32_t nearest = index_.nearest(sample);
     const Cell from = tree_.cell(nearest);
@@ -147,7 +246,16 @@ PlanResult RrtStar::plan(const PlanningProblem& problem) {
     index_.insert(c);
     vertex_at_[m.index(c)] = v;
     rewire(v);
-    if (RrtTree::distance(c, goal) <= params_.radius && line_free(c, goal)) goal_candidates_.push_back(v);
+    if (free_new_left > 0) --free_new_left;
+    if (!params_.goal_any_distance && RrtTree::distance(c, goal) <= params_.radius && line_free(c, goal)) {
+      goal_candidates_.push_back(v);
+    }
+  }
+  if (params_.goal_any_distance) {  // every vertex that sees the goal, at any distance
+    goal_candidates_.clear();
+    for (std::size_t v = 0; v < tree_.size(); ++v) {
+      if (line_free(tree_.cell(static_cast<std::int32_t>(v)), goal)) goal_candidates_.push_back(static_cast<std::int32_t>(v));
+    }
   }
 
   // Vertex costs only fall as the tree grows, so the goal connection is chosen once, at the end.

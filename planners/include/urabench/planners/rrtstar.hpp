@@ -24,6 +24,30 @@ struct RrtStarParams {
   // Probability of sampling the goal. 0 (uniform sampling, the textbook RRT*): the goal is joined
   // through the radius, so no bias is needed to reach it.
   double goal_bias = 0.0;
+  // The authors' RRT* (RRT_star.py), each switch on its own; defaults are the paper's reading.
+  // sampling: "uniform" (every cell of the grid, the textbook RRT*) or "free_new" (theirs: a
+  // sample is redrawn until it is a traversable cell that is not yet a vertex; sampling stops
+  // when no such cell is left);
+  bool sample_free_new = false;
+  // steering: "round" (the steered end point rounded to the nearest cell) or "truncate" (theirs:
+  // int() of the absolute coordinates);
+  bool steer_truncate = false;
+  // choose_parent: "cheapest" (the paper) or "oldest" (theirs, a defect: their minimum is
+  // overwritten by a comparison's truth value, so the first visible vertex within the radius in
+  // insertion order wins);
+  bool oldest_parent = false;
+  // goal_connection: "radius" (a vertex within the radius that sees the goal) or
+  // "line_of_sight" (theirs: any vertex that sees the goal, at any distance, after the loop).
+  bool goal_any_distance = false;
+  // collision_line: "urabench" (core::bresenham) or "tcod" (theirs: tcod.los.bresenham, libtcod's
+  // line: the major axis is x only when |dx| > |dy|, the minor coordinate steps when the error
+  // falls below 0, so exact ties stay on the major axis); both include the two end points.
+  bool tcod_line = false;
+  // random_stream: "urabench" (std::mt19937_64 seeded with the problem's seed; every iteration
+  // draws a coin and a cell) or "python" (theirs: Python's random stream seeded with the
+  // problem's seed - they seed 0 -, a cell drawn as randint(0, w - 1), then randint(0, h - 1), and
+  // no coin unless goal_bias > 0; src/python_random.hpp).
+  bool python_stream = false;
 
   nlohmann::json to_json() const;
   // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
