@@ -27,7 +27,7 @@ nlohmann::json RrtStarParams::to_json() const {
           {"choose_parent", oldest_parent ? "oldest" : "cheapest"},
           {"goal_connection", goal_any_distance ? "line_of_sight" : "radius"},
           {"collision_line", tcod_line ? "tcod" : "urabench"},
-          {"random_stream", python_stream ? "python" : "urabench"}};
+          {"random_stream", python_seed_zero ? "authors" : (python_stream ? "python" : "urabench")}};
 }
 
 namespace {
@@ -51,7 +51,7 @@ RrtStarParams RrtStarParams::with(const nlohmann::json& overrides, const std::st
       .read("goal_bias", p.goal_bias, core::closed(0.0, 1.0));
   std::string sampling = p.sample_free_new ? "free_new" : "uniform", steering = p.steer_truncate ? "truncate" : "round";
   std::string parent = p.oldest_parent ? "oldest" : "cheapest", goal = p.goal_any_distance ? "line_of_sight" : "radius";
-  std::string line = p.tcod_line ? "tcod" : "urabench", stream = p.python_stream ? "python" : "urabench";
+  std::string line = p.tcod_line ? "tcod" : "urabench", stream = p.python_seed_zero ? "authors" : (p.python_stream ? "python" : "urabench");
   reader.read("sampling", sampling).read("steering", steering).read("choose_parent", parent).read("goal_connection", goal)
       .read("collision_line", line).read("random_stream", stream);
   reader.finish();
@@ -60,7 +60,11 @@ RrtStarParams RrtStarParams::with(const nlohmann::json& overrides, const std::st
   p.oldest_parent = choice(planner, "choose_parent", parent, "cheapest", "oldest");
   p.goal_any_distance = choice(planner, "goal_connection", goal, "radius", "line_of_sight");
   p.tcod_line = choice(planner, "collision_line", line, "urabench", "tcod");
-  p.python_stream = choice(planner, "random_stream", stream, "urabench", "python");
+  if (stream != "urabench" && stream != "python" && stream != "authors") {
+    throw core::InputError(fmt::format("{}: random_stream must be \"urabench\", \"python\" or \"authors\", got \"{}\"", planner, stream));
+  }
+  p.python_stream = stream != "urabench";
+  p.python_seed_zero = stream == "authors";
   if (!(p.radius >= p.step_size)) throw core::InputError(planner + ": radius must be >= step_size");
   return p;
 }
@@ -218,7 +222,7 @@ PlanResult RrtStar::plan(const PlanningProblem& problem) {
   // Every iteration draws the same three numbers, so a run's first k iterations do not depend on
   // how many follow (more iterations never give a worse path for the same seed).
   std::mt19937_64 rng(problem.seed);
-  PythonRandom python(problem.seed);
+  PythonRandom python(params_.python_seed_zero ? 0 : problem.seed);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
   std::uniform_int_distribution<int> ux(0, m.width() - 1), uy(0, m.height() - 1);
   const auto draw_cell = [&]() -> Cell {

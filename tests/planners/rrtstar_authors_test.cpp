@@ -22,7 +22,7 @@ namespace {
 
 const nlohmann::json kRrtStarAuthors = {
     {"sampling", "free_new"}, {"steering", "truncate"}, {"choose_parent", "oldest"}, {"goal_connection", "line_of_sight"},
-    {"collision_line", "tcod"}, {"random_stream", "python"}};
+    {"collision_line", "tcod"}, {"random_stream", "authors"}};
 
 struct Reference {
   const char* image;
@@ -48,7 +48,11 @@ TEST(RrtStarAuthors, TreeSizeWithinTenPercentOfTheAuthors) {
     const double theirs = out->at("tree_size").get<double>();
     constexpr std::uint64_t kTheirSeed = 0;  // RRT_star.py: random.seed(0)
     bool reached = true;
-    const double ours = static_cast<double>(tree_size(p, kRrtStarAuthors, kTheirSeed, &reached));
+    // random_stream = "authors" seeds 0 whatever the problem's seed; "python" takes the seed.
+    const double ours = static_cast<double>(tree_size(p, kRrtStarAuthors, 12345, &reached));
+    nlohmann::json python_stream = kRrtStarAuthors;
+    python_stream["random_stream"] = "python";
+    EXPECT_EQ(tree_size(p, python_stream, kTheirSeed), static_cast<std::size_t>(ours)) << ref.image;
     const double paper = static_cast<double>(tree_size(p, nlohmann::json::object(), kTheirSeed));
     std::cout << ref.image << ": tree " << ours << " (authors' mode), " << paper << " (paper reading); authors "
               << theirs << "\n";

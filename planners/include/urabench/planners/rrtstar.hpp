@@ -44,10 +44,12 @@ struct RrtStarParams {
   // falls below 0, so exact ties stay on the major axis); both include the two end points.
   bool tcod_line = false;
   // random_stream: "urabench" (std::mt19937_64 seeded with the problem's seed; every iteration
-  // draws a coin and a cell) or "python" (theirs: Python's random stream seeded with the
-  // problem's seed - they seed 0 -, a cell drawn as randint(0, w - 1), then randint(0, h - 1), and
-  // no coin unless goal_bias > 0; src/python_random.hpp).
+  // draws a coin and a cell), "python" (Python's random stream seeded with the problem's seed, a
+  // cell drawn as randint(0, w - 1), then randint(0, h - 1), no coin unless goal_bias > 0;
+  // src/python_random.hpp) or "authors" (the same seeded 0 for every problem, as RRT_star.py's
+  // random.seed(0) does, whatever the experiment's seed).
   bool python_stream = false;
+  bool python_seed_zero = false;  // random_stream = authors
 
   nlohmann::json to_json() const;
   // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
