@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <queue>
 #include <string_view>
 
 #include "urabench/core/error.hpp"
@@ -59,15 +60,32 @@ struct UraModel {
   }
 };
 
+// count_expanded = "heap_pops": the keys a queue without decrease-key (the authors' heapq) would
+// still hold for states whose key fell while queued. Their code pops such a stale entry when it
+// is the smallest and counts it as an expansion; re-expanding it changes nothing (the state's g
+// has not changed since its real expansion, which came first: its key was smaller).
+struct LaterKey {  // a min-heap by TotalFKey's operator<
+  bool operator()(const TotalFKey& a, const TotalFKey& b) const noexcept { return b < a; }
+};
+using StaleKeys = std::priority_queue<TotalFKey, std::vector<TotalFKey>, LaterKey>;
+
 // ARA*'s ImprovePath: expands states in key order until key(goal) <= min key in OPEN. A state
-// improved after its expansion in this pass goes to INCONS instead of OPEN.
+// improved after its expansion in this pass goes to INCONS instead of OPEN. With `stale`, the
+// stale entries are popped (and counted in stats.expanded) where the authors' queue pops them.
 void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraModel& model, int height,
-                  std::uint32_t goal, double eps, SearchStats& stats) {
+                  std::uint32_t goal, double eps, SearchStats& stats, StaleKeys* stale = nullptr) {
   search::GridWorkspace& c = ws.cells;
   const double goal_h = model.heuristic(goal);
   const auto width = static_cast<std::uint32_t>(model.width);
-  while (!open.empty()) {
+  while (!open.empty() || (stale && !stale->empty())) {
     const double goal_key = ws.g_of(goal) + eps * goal_h;  // infinite until the goal is reached
+    if (stale && !stale->empty() && (open.empty() || stale->top() < open.top_key())) {
+      if (!(stale->top().f_bits() < search::ordered_bits(goal_key))) break;
+      stale->pop();
+      ++stats.expanded;
+      continue;
+    }
+    if (open.empty()) break;
     if (!(open.top_key().f_bits() < search::ordered_bits(goal_key))) break;
     const std::uint32_t s = open.pop_leaving_hole();  // the first successor inserted fills it
     ws.close(s);
@@ -81,8 +99,12 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
       c.cell[t].g = gt;
       c.cell[t].parent = static_cast<std::int32_t>(s);
       ++stats.generated;
-      if (ws.closed(t)) ws.add_incons(t);
-      else open.push_or_update(t, model.key(gt, t, sx + step.dx, sy + step.dy, eps));
+      if (ws.closed(t)) {
+        ws.add_incons(t);
+      } else {
+        if (stale && open.contains(t)) stale->push(open.key_of(t));
+        open.push_or_update(t, model.key(gt, t, sx + step.dx, sy + step.dy, eps));
+      }
     };
     core::for_each_neighbour_index(s, sx, sy, model.width, height, relax);
   }
@@ -130,7 +152,7 @@ double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, st
 nlohmann::json UraStarParams::to_json() const {
   return {{"alpha", alpha},   {"epsilon0", epsilon0},       {"epsilon_step", epsilon_step},
           {"w_p", w_p},       {"w_d", w_d},
-          {"time_budget_s", time_budget_s}};
+          {"time_budget_s", time_budget_s}, {"count_expanded", count_heap_pops ? "heap_pops" : "states"}};
 }
 
 UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
@@ -144,7 +166,13 @@ UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::st
       .read("w_p", p.w_p, core::closed(0.0, 1e9))
       .read("w_d", p.w_d, core::closed(0.0, 1e9))
       .read("time_budget_s", p.time_budget_s, core::closed(0.0, 1e9));
+  std::string counting = p.count_heap_pops ? "heap_pops" : "states";
+  reader.read("count_expanded", counting);
   reader.finish();
+  if (counting != "states" && counting != "heap_pops") {
+    throw core::InputError(planner + ": count_expanded must be \"states\" or \"heap_pops\", got \"" + counting + "\"");
+  }
+  p.count_heap_pops = counting == "heap_pops";
   check_ara_passes(p.epsilon0, p.epsilon_step, planner);
   return p;
 }
@@ -186,9 +214,11 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
 
   PlanResult result;
   result.stats.generated = 1;
+  StaleKeys stale;  // count_expanded = "heap_pops"; a pass's stale keys do not outlive it
   for (std::size_t k = 0; k < schedule.size(); ++k) {
     if (k > 0) prepare_next_pass(ws_, open_, cold_, model, goal, schedule[k]);
-    improve_path(ws_, open_, model, m.height(), goal, schedule[k], result.stats);
+    stale = StaleKeys{};
+    improve_path(ws_, open_, model, m.height(), goal, schedule[k], result.stats, params_.count_heap_pops ? &stale : nullptr);
     // Publish the better of this pass's path and the best so far, so passes' costs never rise.
     const double cost = trace_with_cost(ws_, model, goal, pass_path_);
     if (cost < result.cost) {

@@ -26,6 +26,11 @@ struct UraStarParams {
   double w_p = 1.0;           // weight of the traversability cost 1 - M(s) (the paper's cost)
   double w_d = 0.0;           // weight of the step length (0: the paper's cost has no distance term)
   double time_budget_s = 0.0;  // 0: run every pass; else stop after the pass in which it ran out
+  // count_expanded: "states" (every state taken off OPEN and expanded) or "heap_pops" (as the
+  // authors' URA counts: their heapq has no decrease-key, so a state whose key falls is pushed
+  // again and its stale entry is popped and counted too; meant for their single pass,
+  // epsilon0 = 1). Paths and costs are the same either way.
+  bool count_heap_pops = false;
 
   nlohmann::json to_json() const;
   // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
