@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <set>
 
+#include "urabench/core/error.hpp"
+#include "urabench/harness/case_runners.hpp"
 #include "urabench/harness/experiment.hpp"
 #include "urabench/planners/registry.hpp"
 #include "urabench/replanning/registry.hpp"
@@ -41,6 +43,33 @@ TEST(CommittedExperiments, AllLoadAndPointAtCommittedProblemFiles) {
   // The main job, its halves, the MRD-only run the harness benchmark times, and the quick one.
   for (const char* expected : {"paper", "paper-static", "paper-dynamic", "paper-mrd", "quick", "movingai"}) {
     EXPECT_TRUE(names.contains(expected)) << expected;
+  }
+}
+
+// paper-authors.toml: every planner and replanner is built with its switches (a misspelt or
+// out-of-range switch throws), each has at least one switch away from the paper's reading, and
+// its [simulation] reads (the authors' sensor and counting); bad values there are errors.
+TEST(CommittedExperiments, PaperAuthorsBuildsEveryAuthorsMode) {
+  const auto e = urabench::harness::load_experiment(fs::path(URABENCH_SOURCE_DIR) / "experiments" / "paper-authors.toml");
+  for (const auto& p : e.planners) {
+    SCOPED_TRACE(p.label);
+    ASSERT_NO_THROW(urabench::planners::make_static_planner(p.name, p.params));
+    EXPECT_NE(urabench::planners::make_static_planner(p.name, p.params)->parameters(),
+              urabench::planners::make_static_planner(p.name)->parameters());
+  }
+  for (const auto& p : e.replanners) {
+    SCOPED_TRACE(p.label);
+    ASSERT_NO_THROW(urabench::replanning::make_replanner(p.name, p.params));
+    EXPECT_NE(urabench::replanning::make_replanner(p.name, p.params)->parameters(),
+              urabench::replanning::make_replanner(p.name)->parameters());
+  }
+  EXPECT_NO_THROW(urabench::harness::effective_simulation(e.simulation));
+  EXPECT_EQ(e.simulation.at("counting"), "authors");
+  EXPECT_EQ(e.simulation.at("sensor_writes"), "obstacles");
+  for (const auto& [key, bad] : {std::pair{"counting", "both"}, std::pair{"sensor_writes", "free"}}) {
+    nlohmann::json sim = e.simulation;
+    sim[key] = bad;
+    EXPECT_THROW(urabench::harness::effective_simulation(sim), urabench::core::InputError) << key;
   }
 }
 
