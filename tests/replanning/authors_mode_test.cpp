@@ -16,6 +16,8 @@
 #include "authors_reference.hpp"
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/replanning/dstar_lite_core.hpp"
+#include "urabench/replanning/edge_costs.hpp"
 #include "urabench/replanning/ray_cast_sensor.hpp"
 #include "urabench/replanning/registry.hpp"
 #include "urabench/replanning/simulate.hpp"
@@ -293,6 +295,44 @@ TEST(AuthorsMode, UrdStarSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(defaults.at("tree_passes"), "ara");
   EXPECT_EQ(defaults.at("tree_cells"), "expanded");
   EXPECT_EQ(defaults.at("tree_step_cost"), "entered_cell");
+}
+
+// heuristic_origin = "start" (URD.py's kM update): k_m grows by h(origin, robot) at each batch of
+// changes, where D* Lite adds h(last robot cell, robot). Euclidean distances 5 and 10 from (0, 0).
+TEST(AuthorsMode, FixedHeuristicOriginAddsTheDistanceFromTheOriginToKm) {
+  const core::ProbabilityGrid free_map(20, 20, 1.0f);
+  const BeliefMap belief(free_map, {BeliefKind::free, 0.5f});
+  EdgeCosts costs;
+  costs.build(belief, CostModel{});
+  for (const bool fixed : {false, true}) {
+    DStarLiteCore core;
+    core.set_fixed_origin(fixed);
+    core.initialise(20, 20, {0, 0}, {19, 19}, &costs, ReplanHeuristic{.kind = ReplanHeuristic::Kind::euclidean, .goal = {19, 19}});
+    core.compute_shortest_path();
+    core.move_start({3, 4});
+    core.begin_cost_changes();
+    EXPECT_DOUBLE_EQ(core.km(), 5.0);
+    core.move_start({6, 8});
+    core.begin_cost_changes();
+    EXPECT_DOUBLE_EQ(core.km(), fixed ? 15.0 : 10.0) << (fixed ? "fixed origin" : "robot");
+  }
+}
+
+// sensor_writes = "obstacles": a free cell keeps its belief (and does not count as changed), an
+// obstacle is written and blocked.
+TEST(AuthorsMode, ObstaclesOnlySensorLeavesFreeCellsAlone) {
+  const core::ProbabilityGrid half(11, 1, 0.5f);
+  core::BinaryGrid truth(11, 1, 1);
+  truth[core::Cell{8, 0}] = 0;
+  BeliefMap belief(half, {BeliefKind::probability, 0.5f});
+  std::vector<std::uint32_t> changed;
+  RayCastSensor sensor(5, 1);
+  sensor.set_obstacles_only(true);
+  sensor.scan({5, 0}, truth, belief, changed);
+  EXPECT_EQ(changed, std::vector<std::uint32_t>{8});
+  EXPECT_TRUE(belief.blocked(8));
+  EXPECT_EQ(belief.probability(6), 0.5f);
+  EXPECT_EQ(belief.probability(7), 0.5f);
 }
 
 // The authors' ray pattern, worked by hand from their castRays/bresenham: 5 rays are numpy's
