@@ -7,14 +7,17 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <cstdlib>
+#include <tuple>
+#include <utility>
+#include <vector>
+#include <iomanip>
 #include <iostream>
-
-#include <fmt/format.h>
 
 #include "authors_reference.hpp"
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/replanning/dstar_lite_core.hpp"
+#include "urabench/replanning/edge_costs.hpp"
 #include "urabench/replanning/ray_cast_sensor.hpp"
 #include "urabench/replanning/registry.hpp"
 #include "urabench/replanning/simulate.hpp"
@@ -46,10 +49,23 @@ Traverse run(const urabench::testing::AuthorsProblem& p, const std::string& plan
 }
 
 void report(const char* what, const Traverse& t, const nlohmann::json& ref, std::size_t authors_cells) {
-  std::cout << what << ": urabench " << t.result.path.size() << " cells, length " << t.length << ", replans "
+  std::cout << std::setprecision(9) << what << ": urabench " << t.result.path.size() << " cells, length " << t.length << ", replans "
             << t.result.replans << ", expanded " << t.result.expanded << "; authors " << authors_cells
             << " cells, length " << ref.at("path_length").get<double>() << ", replans " << ref.at("replans")
             << "; same trajectory for the first " << t.first_difference << " cells\n";
+}
+
+// Where the two trajectories part: a few cells either side of the first difference, printed
+// with the report so that a failing match shows where to look.
+void show_divergence(const Traverse& t, const std::vector<core::Cell>& authors_path, const core::BinaryGrid& truth) {
+  const std::size_t k = t.first_difference, from = k > 3 ? k - 3 : 0;
+  for (std::size_t i = from; i < k + 8 && (i < t.result.path.size() || i < authors_path.size()); ++i) {
+    const auto cell = [&](const std::vector<core::Cell>& path) {
+      if (i >= path.size()) return std::string("-");
+      return "(" + std::to_string(path[i].x) + ", " + std::to_string(path[i].y) + (truth[path[i]] ? ")" : ") obstacle");
+    };
+    std::cout << "  " << i << ": urabench " << cell(t.result.path) << ", authors " << cell(authors_path) << "\n";
+  }
 }
 
 // The authors' D* Lite (DLITE.py): diagonal moves cost 2, rhs becomes infinity after an obstacle,
@@ -115,6 +131,210 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(defaults.at("rhs_after_obstacle"), "best_successor");
 }
 
+// The authors' RRA* (RRA.py): diagonal moves cost 1 (linkCostGrabber), repairs only when the next
+// cell of its path is a sensed obstacle, only f taken from a better parent, Euclidean keys.
+const nlohmann::json kRraStarAuthors = {
+    {"diagonal_cost", 1.0}, {"repair", "next_blocked"}, {"better_parent", "f_only"}, {"heuristic", "euclidean"}};
+
+// Their trajectory lists the robot cell again after every repair (the cell it stood on when the
+// next cell turned out blocked): its moves are the steps between different cells.
+std::size_t moves_of(const std::vector<core::Cell>& trajectory) {
+  std::size_t moves = 0;
+  for (std::size_t i = 1; i < trajectory.size(); ++i) moves += trajectory[i] != trajectory[i - 1] ? 1 : 0;
+  return moves;
+}
+
+std::vector<core::Cell> without_repeats(const std::vector<core::Cell>& trajectory) {
+  std::vector<core::Cell> out;
+  for (const core::Cell c : trajectory) {
+    if (out.empty() || out.back() != c) out.push_back(c);
+  }
+  return out;
+}
+
+TEST(AuthorsMode, RraStarMatchesTheAuthorsTraverse) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "RRA");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "RRA");
+  ASSERT_TRUE(ref && ref_path) << "RRA_0.json missing beside probability.npy";
+  ASSERT_TRUE(ref->at("success").get<bool>());
+  ASSERT_EQ(ref_path->size(), ref->at("path_cells").get<std::size_t>());
+  const std::vector<core::Cell> theirs = without_repeats(*ref_path);
+  const double moves = static_cast<double>(moves_of(*ref_path)), length = ref->at("path_length").get<double>();
+  // Every repeated cell is one repair: their replans.
+  ASSERT_EQ(ref_path->size() - 1 - moves_of(*ref_path), ref->at("replans").get<std::size_t>());
+
+  SimulationOptions o = authors_sensor(500);
+  o.authors_counting = true;
+  const Traverse t = run(p, "rrastar", kRraStarAuthors, theirs, o);
+  report("rrastar authors", t, *ref, theirs.size());
+  show_divergence(t, theirs, p.truth);
+  ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
+  EXPECT_NEAR(static_cast<double>(t.result.steps), moves, 0.01 * moves);
+  EXPECT_NEAR(t.length, length, 0.01 * length);
+  // Reached: the same trajectory cell for cell, and their replan count as their repairs.
+  EXPECT_EQ(t.first_difference, theirs.size());
+  EXPECT_EQ(t.result.replans, ref->at("replans").get<std::uint64_t>());
+  EXPECT_EQ(t.result.replans, t.result.repairs);
+}
+
+// Each switch on its own is not enough, and the paper's reading is far from their run: the check
+// above can fail.
+TEST(AuthorsMode, RraStarPaperReadingDiffersFromTheAuthors) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "RRA");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "RRA");
+  ASSERT_TRUE(ref && ref_path);
+  const double length = ref->at("path_length").get<double>();
+  for (const auto& params : {nlohmann::json::object(), nlohmann::json{{"diagonal_cost", 1.0}, {"heuristic", "euclidean"}},
+                             nlohmann::json{{"repair", "next_blocked"}, {"heuristic", "euclidean"}}}) {
+    const Traverse t = run(p, "rrastar", params, without_repeats(*ref_path), authors_sensor(500));
+    report(("rrastar " + params.dump()).c_str(), t, *ref, without_repeats(*ref_path).size());
+    EXPECT_GT(std::abs(t.length - length), 0.01 * length) << params.dump();
+  }
+  // Counted as urabench counts (moves at which the sensor changed a cell), their run makes 408
+  // replans, not their 397 repairs.
+  const Traverse t = run(p, "rrastar", kRraStarAuthors, without_repeats(*ref_path), authors_sensor(500));
+  EXPECT_EQ(t.first_difference, without_repeats(*ref_path).size());
+  EXPECT_NE(t.result.replans, ref->at("replans").get<std::uint64_t>());
+}
+
+TEST(AuthorsMode, RraStarSwitchesAreCheckedAndRecorded) {
+  EXPECT_THROW(make_replanner("rrastar", {{"diagonal_cost", 0.5}}), core::InputError);
+  EXPECT_THROW(make_replanner("rrastar", {{"repair", "never"}}), core::InputError);
+  EXPECT_THROW(make_replanner("rrastar", {{"better_parent", "g_only"}}), core::InputError);
+  const auto params = make_replanner("rrastar", kRraStarAuthors)->parameters();
+  EXPECT_EQ(params.at("diagonal_cost").get<double>(), 1.0);
+  EXPECT_EQ(params.at("repair"), "next_blocked");
+  EXPECT_EQ(params.at("better_parent"), "f_only");
+  const auto defaults = make_replanner("rrastar")->parameters();
+  EXPECT_EQ(defaults.at("diagonal_cost").get<double>(), std::sqrt(2.0));
+  EXPECT_EQ(defaults.at("repair"), "on_change");
+  EXPECT_EQ(defaults.at("better_parent"), "g_and_parent");
+}
+
+// The authors' URD* (URD.py): their u(s) and gamma measured from the original start (or the last
+// reset); their tree: eps never in the priority, every reached cell in the tree, a backward step
+// charged with the robot-side cell's 1 - M; the tree taken as built (rhs = g, nothing queued);
+// D* Lite repairs and the robot's moves on step costs only (1, 1.1, obstacles infinite), rhs to
+// infinity after an obstacle, their keys and move order, no bound on re-expansions; resets on
+// their two-step oscillation test only. Their sensor writes only obstacles, 500 rays.
+const nlohmann::json kUrdStarAuthors = {
+    {"heuristic", "authors"},          {"heuristic_origin", "start"},   {"stall_steps", 0},
+    {"reset_rule", "authors"},         {"rhs_after_obstacle", "infinity"}, {"tie_breaking", "authors"},
+    {"bounded_reexpansion", false},    {"tree_seed", "as_built"},       {"repair_costs", "steps"},
+    {"tree_cells", "reached"},         {"tree_step_cost", "reached_cell"}, {"epsilon0", 1.0}};
+
+SimulationOptions urd_authors_sensor() {
+  SimulationOptions o = authors_sensor(500);
+  o.sensor_obstacles_only = true;
+  o.authors_counting = true;
+  return o;
+}
+
+// Closest match reached: the same number of cells (402) and the same length, with 393 of the 402
+// trajectory cells equal (from cell 34 on, runs of equally long straight/diagonal orders differ,
+// the queue's order among equal keys as for D* Lite). Open: their pass loop reads as 8 passes
+// (eps counts down from 6.2 while the priority stays g + d - 1000 M), which is
+// tree_passes = "authors"; that gives the same first 197 cells but ends at 368 cells (-8.5 %).
+// A single pass (epsilon0 = 1), as here, matches their totals; docs/deviations.md.
+TEST(AuthorsMode, UrdStarMatchesTheAuthorsTraverse) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "URD");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "URD");
+  ASSERT_TRUE(ref && ref_path) << "URD_0.json missing beside probability.npy";
+  ASSERT_TRUE(ref->at("success").get<bool>());
+  ASSERT_EQ(ref_path->size(), ref->at("path_cells").get<std::size_t>());
+  const Traverse t = run(p, "urdstar", kUrdStarAuthors, *ref_path, urd_authors_sensor());
+  report("urdstar authors", t, *ref, ref_path->size());
+  show_divergence(t, *ref_path, p.truth);
+  ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
+  const double cells = static_cast<double>(ref_path->size()), length = ref->at("path_length").get<double>();
+  EXPECT_NEAR(static_cast<double>(t.result.path.size()), cells, 0.01 * cells);
+  EXPECT_NEAR(t.length, length, 0.01 * length);
+  const double replans = ref->at("replans").get<double>();
+  EXPECT_NEAR(static_cast<double>(t.result.replans), replans, 0.01 * replans);
+  EXPECT_GE(t.first_difference, 30u);
+  std::size_t equal = 0;
+  for (std::size_t i = 0; i < std::min(t.result.path.size(), ref_path->size()); ++i) equal += t.result.path[i] == (*ref_path)[i] ? 1 : 0;
+  EXPECT_GE(static_cast<double>(equal), 0.95 * cells);
+}
+
+// The paper's reading, and the authors' mode with the paper's tree (real ARA* passes), stay far
+// from their run: the check above can fail.
+TEST(AuthorsMode, UrdStarPaperReadingDiffersFromTheAuthors) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "URD");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "URD");
+  ASSERT_TRUE(ref && ref_path);
+  const double length = ref->at("path_length").get<double>();
+  nlohmann::json ara_tree = kUrdStarAuthors;
+  ara_tree.erase("epsilon0");
+  for (const auto& [what, params, options] : {std::tuple{"paper", nlohmann::json::object(), SimulationOptions{}},
+                                              std::tuple{"authors, ARA* tree", ara_tree, urd_authors_sensor()}}) {
+    const Traverse t = run(p, "urdstar", params, *ref_path, options);
+    report((std::string("urdstar ") + what).c_str(), t, *ref, ref_path->size());
+    EXPECT_GT(std::abs(t.length - length), 0.01 * length) << what;
+  }
+}
+
+TEST(AuthorsMode, UrdStarSwitchesAreCheckedAndRecorded) {
+  for (const auto& [key, bad] : std::vector<std::pair<std::string, std::string>>{
+           {"heuristic_origin", "goal"}, {"reset_rule", "never"}, {"tree_seed", "none"}, {"repair_costs", "free"},
+           {"tree_passes", "many"}, {"tree_cells", "all"}, {"tree_step_cost", "both"}, {"rhs_after_obstacle", "zero"}}) {
+    EXPECT_THROW(make_replanner("urdstar", {{key, bad}}), core::InputError) << key;
+  }
+  EXPECT_THROW(make_replanner("urdstar", {{"repair_costs", "steps"}, {"straight_step", 2.0}}), core::InputError);
+  const auto params = make_replanner("urdstar", kUrdStarAuthors)->parameters();
+  for (const auto& [key, value] : kUrdStarAuthors.items()) EXPECT_EQ(params.at(key), value) << key;
+  const auto defaults = make_replanner("urdstar")->parameters();
+  EXPECT_EQ(defaults.at("heuristic_origin"), "robot");
+  EXPECT_EQ(defaults.at("reset_rule"), "urabench");
+  EXPECT_EQ(defaults.at("tree_seed"), "repaired");
+  EXPECT_EQ(defaults.at("repair_costs"), "belief");
+  EXPECT_EQ(defaults.at("tree_passes"), "ara");
+  EXPECT_EQ(defaults.at("tree_cells"), "expanded");
+  EXPECT_EQ(defaults.at("tree_step_cost"), "entered_cell");
+}
+
+// heuristic_origin = "start" (URD.py's kM update): k_m grows by h(origin, robot) at each batch of
+// changes, where D* Lite adds h(last robot cell, robot). Euclidean distances 5 and 10 from (0, 0).
+TEST(AuthorsMode, FixedHeuristicOriginAddsTheDistanceFromTheOriginToKm) {
+  const core::ProbabilityGrid free_map(20, 20, 1.0f);
+  const BeliefMap belief(free_map, {BeliefKind::free, 0.5f});
+  EdgeCosts costs;
+  costs.build(belief, CostModel{});
+  for (const bool fixed : {false, true}) {
+    DStarLiteCore core;
+    core.set_fixed_origin(fixed);
+    core.initialise(20, 20, {0, 0}, {19, 19}, &costs, ReplanHeuristic{.kind = ReplanHeuristic::Kind::euclidean, .goal = {19, 19}});
+    core.compute_shortest_path();
+    core.move_start({3, 4});
+    core.begin_cost_changes();
+    EXPECT_DOUBLE_EQ(core.km(), 5.0);
+    core.move_start({6, 8});
+    core.begin_cost_changes();
+    EXPECT_DOUBLE_EQ(core.km(), fixed ? 15.0 : 10.0) << (fixed ? "fixed origin" : "robot");
+  }
+}
+
+// sensor_writes = "obstacles": a free cell keeps its belief (and does not count as changed), an
+// obstacle is written and blocked.
+TEST(AuthorsMode, ObstaclesOnlySensorLeavesFreeCellsAlone) {
+  const core::ProbabilityGrid half(11, 1, 0.5f);
+  core::BinaryGrid truth(11, 1, 1);
+  truth[core::Cell{8, 0}] = 0;
+  BeliefMap belief(half, {BeliefKind::probability, 0.5f});
+  std::vector<std::uint32_t> changed;
+  RayCastSensor sensor(5, 1);
+  sensor.set_obstacles_only(true);
+  sensor.scan({5, 0}, truth, belief, changed);
+  EXPECT_EQ(changed, std::vector<std::uint32_t>{8});
+  EXPECT_TRUE(belief.blocked(8));
+  EXPECT_EQ(belief.probability(6), 0.5f);
+  EXPECT_EQ(belief.probability(7), 0.5f);
+}
+
 // The authors' ray pattern, worked by hand from their castRays/bresenham: 5 rays are numpy's
 // linspace(0, 2 pi, 5) = 0, pi/2, pi, 3 pi/2, 2 pi. At 3 pi/2 the end x is int(5 + 3 cos(3 pi/2))
 // = int(4.999999999999999) = 4, not 5, and at 2 pi the end y is int(5 + 3 sin(2 pi)) = 4: truncation,
@@ -137,33 +357,4 @@ TEST(AuthorsMode, AuthorsRayPatternCoversTheCellsTheirCodeCovers) {
 }
 
 }  // namespace
-}  // namespace urabench::replanning
-// A diagnostic, not a check (it skips unless AUTHORS_PLANNER is set): runs a replanner on the
-// reference problem and prints where its trajectory leaves the authors'. Environment:
-// AUTHORS_PLANNER, AUTHORS_PARAMS (JSON), AUTHORS_REF (DLITE, RRA, URD), AUTHORS_RAYS,
-// AUTHORS_SENSOR (set: the authors' ray pattern).
-namespace urabench::replanning {
-TEST(AuthorsModeDebug, Dump) {
-  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", urabench::testing::kDynamicStart, urabench::testing::kDynamicGoal);
-  const char* planner = std::getenv("AUTHORS_PLANNER");
-  const char* params = std::getenv("AUTHORS_PARAMS");
-  const char* ref = std::getenv("AUTHORS_REF");
-  if (!planner) GTEST_SKIP() << "diagnostic: set AUTHORS_PLANNER to run it";
-  auto r = make_replanner(planner, nlohmann::json::parse(params ? params : "{}"));
-  SimulationOptions o;
-  if (const char* rays = std::getenv("AUTHORS_RAYS")) o.sensor_rays = std::atoi(rays);
-  if (std::getenv("AUTHORS_SENSOR")) o.sensor_pattern = RayPattern::authors;
-  const ReplanningProblem problem{&p.probability, &p.truth, p.start, p.goal};
-  const auto res = simulate(problem, *r, o);
-  const auto rp = *urabench::testing::load_authors_path("23429080_15", "dynamic", ref);
-  std::size_t k = 0;
-  while (k < std::min(rp.size(), res.path.size()) && rp[k] == res.path[k]) ++k;
-  std::cout << "cells " << res.path.size() << " vs " << rp.size() << " length "
-            << analysis::measure_path(res.path, res.reached_goal, p.start, p.goal, &p.truth).path_length
-            << " replans " << res.replans << " expanded " << res.expanded << " same " << k << "\n";
-  for (std::size_t i = k > 3 ? k - 3 : 0; i < k + 12; ++i) {
-    std::cout << i << ": ours " << (i < res.path.size() ? fmt::format("({},{})", res.path[i].x, res.path[i].y) : "-")
-              << " theirs " << (i < rp.size() ? fmt::format("({},{})", rp[i].x, rp[i].y) : "-") << "\n";
-  }
-}
 }  // namespace urabench::replanning

@@ -43,6 +43,7 @@ nlohmann::json ReplanningResult::to_json() const {
           {"replans", replans},
           {"sensor_replans", sensor_replans},
           {"tree_resets", tree_resets},
+          {"repairs", repairs},
           {"expanded", expanded},
           {"initial_expanded", initial_expanded},
           {"replan_expanded", replan_expanded},
@@ -57,7 +58,8 @@ nlohmann::json ReplanningResult::to_json() const {
 
 ReplanningResult simulate(const ReplanningProblem& problem, Replanner& replanner, const SimulationOptions& options) {
   validate(problem);
-  const RayCastSensor sensor(options.sensor_radius, options.sensor_rays, options.sensor_pattern);
+  RayCastSensor sensor(options.sensor_radius, options.sensor_rays, options.sensor_pattern);
+  sensor.set_obstacles_only(options.sensor_obstacles_only);
   const core::BinaryGrid& truth = *problem.ground_truth;
   const int w = truth.width(), h = truth.height();
   const std::uint64_t max_steps = options.max_steps > 0 ? options.max_steps : 10ull * static_cast<std::uint64_t>(w + h);
@@ -132,7 +134,9 @@ ReplanningResult simulate(const ReplanningProblem& problem, Replanner& replanner
     }
   }
   result.tree_resets = replanner.tree_resets();
-  result.replans = result.sensor_replans + result.tree_resets;
+  result.repairs = replanner.repairs();
+  result.replans = options.authors_counting ? replanner.authors_replans(result.sensor_replans, result.tree_resets)
+                                            : result.sensor_replans + result.tree_resets;
   result.expanded = replanner.expansions();
   result.replan_expanded = result.expanded - result.initial_expanded;
   if (options.keep_final_belief) result.final_belief = std::move(belief);
