@@ -59,34 +59,35 @@ struct UraModel {
   }
 };
 
-// ARA*'s ImprovePath: expands states in key order until key(goal) <= min key in OPEN. A state
-// improved after its expansion in this pass goes to INCONS instead of OPEN.
-void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraModel& model, int height,
-                  std::uint32_t goal, double eps, SearchStats& stats) {
-  search::GridWorkspace& c = ws.cells;
-  const double goal_h = model.heuristic(goal);
-  const auto width = static_cast<std::uint32_t>(model.width);
-  while (!open.empty()) {
-    const double goal_key = ws.g_of(goal) + eps * goal_h;  // infinite until the goal is reached
-    if (!(open.top_key().f_bits() < search::ordered_bits(goal_key))) break;
-    const std::uint32_t s = open.pop_leaving_hole();  // the first successor inserted fills it
-    ws.close(s);
-    ++stats.expanded;
-    const int sx = static_cast<int>(s % width), sy = static_cast<int>(s / width);
-    const double gs = c.cell[s].g;
-    const auto relax = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
-      if (ws.touch(t)) [[unlikely]] model.check(t);
-      const double gt = gs + model.cost(t, step.length);
-      if (!(gt < c.cell[t].g)) return;
-      c.cell[t].g = gt;
-      c.cell[t].parent = static_cast<std::int32_t>(s);
-      ++stats.generated;
-      if (ws.closed(t)) ws.add_incons(t);
-      else open.push_or_update(t, model.key(gt, t, sx + step.dx, sy + step.dy, eps));
-    };
-    core::for_each_neighbour_index(s, sx, sy, model.width, height, relax);
+// URA*'s search space for the ARA* core (ara_star.hpp): g, parent, CLOSED and INCONS in the
+// AraWorkspace; every cell may be left and entered.
+struct UraSpace {
+  search::AraWorkspace& ws;
+  const UraModel& model;
+  int grid_height;
+  std::uint32_t goal;
+  SearchStats& stats;
+
+  int width() const { return model.width; }
+  int height() const { return grid_height; }
+  double goal_g() const { return ws.g_of(goal); }
+  double goal_heuristic() const { return model.heuristic(goal); }
+  double g(std::uint32_t s) const { return ws.cells.cell[s].g; }
+  bool expandable(std::uint32_t) const { return true; }
+  bool closed(std::uint32_t s) const { return ws.closed(s); }
+  void close(std::uint32_t s) { ws.close(s); }
+  void add_incons(std::uint32_t s) { ws.add_incons(s); }
+  void touch(std::uint32_t t) {
+    if (ws.touch(t)) [[unlikely]] model.check(t);
   }
-}
+  double cost(std::uint32_t, std::uint32_t t, core::Step step) const { return model.cost(t, step.length); }
+  void improve(std::uint32_t t, double g, std::uint32_t parent) {
+    ws.cells.cell[t].g = g;
+    ws.cells.cell[t].parent = static_cast<std::int32_t>(parent);
+    ++stats.generated;
+  }
+  TotalFKey key(std::uint32_t t, double g, int x, int y, double eps) const { return model.key(g, t, x, y, eps); }
+};
 
 // Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.
 // OPEN is the heap plus `cold`: the states whose key was at or above the goal's when the pass
@@ -94,7 +95,7 @@ void improve_path(search::AraWorkspace& ws, UraStar::OpenList& open, const UraMo
 // pops in the same order with or without them), and only the rest is heap-ordered: 3-4 % of
 // URA*'s time (BM_PerProblem/urastar). A cold state improved during the pass is pushed again;
 // its cold copy is then dropped here, as is that of a state expanded meanwhile.
-void prepare_next_pass(search::AraWorkspace& ws, UraStar::OpenList& open, std::vector<std::uint32_t>& cold,
+void prepare_next_pass(search::AraWorkspace& ws, search::OpenList& open, std::vector<std::uint32_t>& cold,
                        const UraModel& model, std::uint32_t goal, double eps) {
   const auto queue_for_rebuild = [&](std::uint32_t s) { open.push_unordered(s, TotalFKey::of(0.0, 0.0f, s)); };
   for (const std::uint32_t s : ws.incons) queue_for_rebuild(s);
@@ -149,16 +150,10 @@ UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::st
   return p;
 }
 
-std::vector<double> UraStarParams::epsilon_schedule() const {
-  std::vector<double> eps;
-  // eps0 - k * step rather than repeated subtraction, so 6.2 - 7 * 0.8 does not drift.
-  for (int k = 0;; ++k) {
-    const double e = epsilon0 - k * epsilon_step;
-    if (e <= 1.0 + 1e-12) break;
-    eps.push_back(e);
-  }
-  eps.push_back(1.0);
-  return eps;
+std::vector<double> UraStarParams::epsilon_schedule() const { return schedule().all(); }
+
+search::EpsilonSchedule UraStarParams::schedule() const {
+  return {epsilon0, epsilon_step, search::EpsilonDecrement::from_start};
 }
 
 UraStar::UraStar(std::string name, UraStarParams params) : name_(std::move(name)), params_(params) {}
@@ -171,7 +166,7 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   const UraModel model{m.data(), m.width(), problem.goal, params_, name_};
   const auto start = static_cast<std::uint32_t>(m.index(problem.start));
   const auto goal = static_cast<std::uint32_t>(m.index(problem.goal));
-  const std::vector<double> schedule = params_.epsilon_schedule();
+  search::EpsilonSchedule schedule = params_.schedule();
 
   open_.clear();  // before begin(): the queue's ids index the previous search's grid
   cold_.clear();
@@ -182,23 +177,25 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   model.check(goal);
   ws_.touch(start);
   ws_.cells.cell[start].g = 0.0;
-  open_.push(start, model.key(0.0, start, schedule.front()));
+  open_.push(start, model.key(0.0, start, schedule.epsilon()));
 
   PlanResult result;
   result.stats.generated = 1;
-  for (std::size_t k = 0; k < schedule.size(); ++k) {
-    if (k > 0) prepare_next_pass(ws_, open_, cold_, model, goal, schedule[k]);
-    improve_path(ws_, open_, model, m.height(), goal, schedule[k], result.stats);
+  UraSpace space{ws_, model, m.height(), goal, result.stats};
+  do {
+    const double eps = schedule.epsilon();
+    if (schedule.pass() > 0) prepare_next_pass(ws_, open_, cold_, model, goal, eps);
+    result.stats.expanded += search::improve_path(open_, space, eps);
     // Publish the better of this pass's path and the best so far, so passes' costs never rise.
     const double cost = trace_with_cost(ws_, model, goal, pass_path_);
     if (cost < result.cost) {
       result.cost = cost;
       result.path = pass_path_;
     }
-    if (k == 0) result.first_path = pass_path_;
-    result.passes.push_back({schedule[k], result.cost, result.stats.expanded, elapsed()});
+    if (schedule.pass() == 0) result.first_path = pass_path_;
+    result.passes.push_back({eps, result.cost, result.stats.expanded, elapsed()});
     if (params_.time_budget_s > 0.0 && result.passes.back().seconds >= params_.time_budget_s) break;
-  }
+  } while (schedule.advance());
   result.reached_goal = !result.path.empty();
   if (!result.reached_goal) result.failure = "goal not reached (empty grid?)";
   result.stats.seconds = elapsed();

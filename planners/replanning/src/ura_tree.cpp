@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "urabench/core/neighbourhood.hpp"
+#include "urabench/planners/search/ara_star.hpp"
 
 namespace urabench::replanning {
 
@@ -14,11 +15,51 @@ namespace {
 constexpr std::uint8_t kClosedInPass = 1;  // expanded in the current pass (ARA*'s CLOSED)
 constexpr std::uint8_t kInIncons = 2;      // improved after its expansion in this pass
 constexpr std::uint8_t kExpanded = 4;      // expanded in some pass: part of the tree
+
+// The tree's search space for the ARA* core (ara_star.hpp): g and the marks are the D* Lite
+// core's arrays on loan, the costs URD*'s; a backward search, so the cost of the move s -> t is
+// that of entering s from t, and nothing leaves a blocked cell (nothing enters it).
+struct TreeSpace {
+  const BeliefMap& belief;
+  const EdgeCosts& costs;
+  core::Cell target;
+  std::uint32_t target_i;
+  double alpha;
+  std::vector<double>& g_;
+  std::vector<std::uint8_t>& mark;
+  std::vector<std::uint32_t>& incons;
+
+  int width() const { return belief.width(); }
+  int height() const { return belief.height(); }
+  // The heuristic d(s, target) - alpha * M(s) (paper, Algorithm 1) of s = (x, y).
+  double heuristic(std::uint32_t i, int x, int y) const {
+    const double dx = x - target.x, dy = y - target.y;
+    return std::sqrt(dx * dx + dy * dy) - alpha * belief.probability(i);
+  }
+  double goal_g() const { return g_[target_i]; }
+  double goal_heuristic() const { return heuristic(target_i, target.x, target.y); }
+  double g(std::uint32_t s) const { return g_[s]; }
+  bool expandable(std::uint32_t s) const { return !costs.blocked(s); }
+  bool closed(std::uint32_t s) const { return (mark[s] & kClosedInPass) != 0; }
+  void close(std::uint32_t s) { mark[s] |= kClosedInPass | kExpanded; }
+  void add_incons(std::uint32_t q) {
+    if (mark[q] & kInIncons) return;
+    mark[q] |= kInIncons;
+    incons.push_back(q);
+  }
+  void touch(std::uint32_t) const {}  // every g is infinity on loan
+  double cost(std::uint32_t s, std::uint32_t, core::Step step) const { return costs.enter(s, step.diagonal()); }
+  void improve(std::uint32_t q, double gq, std::uint32_t) { g_[q] = gq; }
+  TotalFKey key(std::uint32_t i, double gi, int x, int y, double eps) const {
+    const double hv = heuristic(i, x, y);
+    return TotalFKey::of(gi + eps * hv, static_cast<float>(hv), i);
+  }
+};
 }  // namespace
 
 std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& costs, core::Cell target, core::Cell goal,
                                    const UraTreeParams& params, const DStarLiteCore::TreeWorkspace& ws) {
-  const int w = belief.width(), h = belief.height();
+  const int w = belief.width();
   std::vector<double>& g = ws.g;
   std::vector<std::uint8_t>& mark = ws.marks;
   open_.bind(&ws.positions);
@@ -26,46 +67,22 @@ std::uint64_t UraTreeSearch::build(const BeliefMap& belief, const EdgeCosts& cos
   incons_.clear();
   std::uint64_t expanded = 0;
 
-  double eps = std::max(1.0, params.epsilon0);
-  // The coordinates come from the caller where it has them (no division by the width).
-  const auto priority_at = [&](std::uint32_t i, int x, int y) {
-    const double dx = x - target.x, dy = y - target.y;
-    const double hv = std::sqrt(dx * dx + dy * dy) - params.alpha * belief.probability(i);
-    return TotalFKey::of(g[i] + eps * hv, static_cast<float>(hv), i);
-  };
-  const auto priority = [&](std::uint32_t i) {
-    const auto uw = static_cast<std::uint32_t>(w);
-    return priority_at(i, static_cast<int>(i % uw), static_cast<int>(i / uw));
-  };
   const auto goal_i = static_cast<std::uint32_t>(goal.y * w + goal.x);
   const auto target_i = static_cast<std::uint32_t>(target.y * w + target.x);
+  TreeSpace space{belief, costs, target, target_i, params.alpha, g, mark, incons_};
+  planners::search::EpsilonSchedule schedule(params.epsilon0, params.epsilon_step,
+                                             planners::search::EpsilonDecrement::repeated);
+  const auto priority = [&](std::uint32_t i) {
+    const auto uw = static_cast<std::uint32_t>(w);
+    return space.key(i, g[i], static_cast<int>(i % uw), static_cast<int>(i / uw), schedule.epsilon());
+  };
   g[goal_i] = 0.0;
   open_.push(goal_i, priority(goal_i));
 
   while (true) {
     // ImprovePath (ARA*): expand until the target has the smallest priority.
-    while (!open_.empty() && priority(target_i).f_bits() > open_.top_key().f_bits()) {
-      const std::uint32_t s = open_.pop_leaving_hole();  // the first successor inserted fills it
-      mark[s] |= kClosedInPass | kExpanded;
-      ++expanded;
-      if (costs.blocked(s)) continue;  // nothing enters s
-      const int sx = static_cast<int>(s % static_cast<std::uint32_t>(w));
-      const int sy = static_cast<int>(s / static_cast<std::uint32_t>(w));
-      const double gs = g[s];
-      core::for_each_neighbour_index(s, sx, sy, w, h, [&](std::uint32_t q, core::Step step) __attribute__((always_inline)) {
-        const double gq = gs + costs.enter(s, step.diagonal());
-        if (!(gq < g[q])) return;
-        g[q] = gq;
-        if (!(mark[q] & kClosedInPass)) {
-          open_.push_or_update(q, priority_at(q, sx + step.dx, sy + step.dy));
-        } else if (!(mark[q] & kInIncons)) {
-          mark[q] |= kInIncons;
-          incons_.push_back(q);
-        }
-      });
-    }
-    if (eps <= 1.0) break;
-    eps = std::max(1.0, eps - params.epsilon_step);
+    expanded += planners::search::improve_path(open_, space, schedule.epsilon());
+    if (!schedule.advance()) break;
     // Next pass: CLOSED = {}, OPEN = OPEN u INCONS, every priority recomputed for the new eps.
     // One sweep over the marks empties CLOSED (a list of this pass's closed cells would cost up
     // to 4 bytes a cell).

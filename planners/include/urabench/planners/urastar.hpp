@@ -12,10 +12,9 @@
 #include <vector>
 
 #include "urabench/planners/planner.hpp"
+#include "urabench/planners/search/ara_star.hpp"
 #include "urabench/planners/search/ara_workspace.hpp"
-#include "urabench/planners/search/grid_workspace.hpp"
-#include "urabench/planners/search/indexed_heap.hpp"
-#include "urabench/planners/search/ordered_key.hpp"
+#include "urabench/planners/search/open_list.hpp"
 
 namespace urabench::planners {
 
@@ -30,17 +29,14 @@ struct UraStarParams {
   nlohmann::json to_json() const;
   // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
   UraStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
-  // eps of each pass: epsilon0, epsilon0 - step, ..., with the last pass clamped to exactly 1.
-  std::vector<double> epsilon_schedule() const;
+  // eps of each pass: epsilon0 - k * epsilon_step while above 1 (EpsilonDecrement::from_start),
+  // then exactly 1.
+  search::EpsilonSchedule schedule() const;
+  std::vector<double> epsilon_schedule() const;  // schedule().all()
 };
 
 class UraStar final : public StaticPlanner {
  public:
-  // OPEN: a 4-ary heap of 16-byte entries (four children share a cache line; measured 7 % faster
-  // than a binary heap on the MRD problems, bench BM_ProblemSet/mrd_urastar) on integer-mapped
-  // keys that carry the state's id (ordered_key.hpp: a total order, compared as one 128-bit integer).
-  using OpenList = search::IndexedHeap<search::TotalFKey, std::less<search::TotalFKey>, 4>;
-
   UraStar(std::string name, UraStarParams params);
   std::string_view name() const override { return name_; }
   nlohmann::json parameters() const override { return params_.to_json(); }
@@ -53,7 +49,7 @@ class UraStar final : public StaticPlanner {
   std::string name_;
   UraStarParams params_;
   search::AraWorkspace ws_;
-  OpenList open_;
+  search::OpenList open_;
   std::vector<std::uint32_t> cold_;  // the rest of OPEN: states that cannot be expanded in this pass
   std::vector<Cell> pass_path_;  // the path traced after a pass, reused
 };

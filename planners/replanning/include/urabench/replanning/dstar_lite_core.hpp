@@ -29,8 +29,7 @@
 #include <vector>
 
 #include "urabench/core/cell.hpp"
-#include "urabench/planners/search/indexed_heap.hpp"
-#include "urabench/planners/search/ordered_key.hpp"
+#include "urabench/planners/search/open_list.hpp"
 #include "urabench/replanning/edge_costs.hpp"
 #include "urabench/replanning/replan_heuristic.hpp"
 
@@ -149,7 +148,7 @@ class DStarLiteCore {
   double start_goal_distance_ = 0.0;  // h_.goal_distance(start_), kept with start_ and h_
   std::vector<double> g_, rhs_;
   planners::search::PositionArray heap_pos_;
-  planners::search::IndexedHeap<DStarKey, std::less<DStarKey>, 4> open_;
+  planners::search::OpenList open_;  // keyed by DStarKey
   bool bounded_ = false;
   bool rhs_infinite_after_increase_ = false;
   bool authors_move_order_ = false;

@@ -11,8 +11,7 @@
 #include <vector>
 
 #include "urabench/planners/search/grid_workspace.hpp"
-#include "urabench/planners/search/indexed_heap.hpp"
-#include "urabench/planners/search/ordered_key.hpp"
+#include "urabench/planners/search/open_list.hpp"
 #include "urabench/replanning/edge_costs.hpp"
 #include "urabench/replanning/replan_heuristic.hpp"
 #include "urabench/replanning/replanner.hpp"
@@ -66,7 +65,7 @@ class RraStar final : public Replanner {
   // URA*'s queue (ordered_key.hpp): (f, h, cell id) in one 128-bit integer, 4-ary. Equal (f, h)
   // now pop by cell id, not by heap layout: on the MRD traverses up to 0.1 % more or fewer
   // expansions, the same paths, and about 10-15 % less time than FKey in a binary heap.
-  planners::search::IndexedHeap<planners::search::TotalFKey, std::less<planners::search::TotalFKey>, 4> open_;
+  planners::search::OpenList open_;
   std::vector<std::uint32_t> removed_;  // reused buffer
   std::uint64_t expanded_ = 0;
 };

@@ -2,9 +2,10 @@
 // URD*'s initial search tree (paper, Algorithm 3 line 2 "Initialize Tree with URA*"): a URA*-style
 // backward search from the goal towards the robot on the current belief. Priority
 // f(s) = g(s) + eps * (d(s, target) - alpha * M(s)) (paper, Algorithm 1) with the ARA* pass
-// structure of Algorithm 2 (Likhachev et al. 2003): eps starts at epsilon0 and falls by
-// epsilon_step per pass down to 1, each pass reusing OPEN and INCONS. Set epsilon0 = 1 for a single
-// pass. A pass ends when the target's own priority is the smallest (the ARA* test
+// structure of Algorithm 2 (Likhachev et al. 2003) on the ARA* core (planners/search/ara_star.hpp):
+// eps starts at epsilon0 and falls by epsilon_step per pass down to 1, by repeated subtraction
+// (EpsilonDecrement::repeated, unlike URA*), each pass reusing OPEN and INCONS. Set epsilon0 = 1
+// for a single pass. A pass ends when the target's own priority is the smallest (the ARA* test
 // f(target) > min f(OPEN), with the same f for the target). Edge costs are URD*'s, from EdgeCosts,
 // so the tree and every later D* Lite repair use one cost model.
 //
@@ -14,9 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "urabench/planners/search/grid_workspace.hpp"
-#include "urabench/planners/search/indexed_heap.hpp"
-#include "urabench/planners/search/ordered_key.hpp"
+#include "urabench/planners/search/open_list.hpp"
 #include "urabench/replanning/belief.hpp"
 #include "urabench/replanning/dstar_lite_core.hpp"
 #include "urabench/replanning/edge_costs.hpp"
@@ -38,8 +37,7 @@ class UraTreeSearch {
   std::size_t bytes() const noexcept { return open_.capacity_bytes() + incons_.capacity() * sizeof(std::uint32_t); }
 
  private:
-  // The same queue as URA*'s OPEN (planners::UraStar::OpenList).
-  planners::search::IndexedHeap<planners::search::TotalFKey, std::less<planners::search::TotalFKey>, 4> open_;
+  planners::search::OpenList open_;
   std::vector<std::uint32_t> incons_;
 };
 
