@@ -10,10 +10,10 @@
 #include <random>
 
 #include "bench_maps.hpp"
+#include "support/lazy_queue.hpp"  // tests/support: the reference queue, not a library one
 #include "urabench/planners/search/best_first.hpp"
 #include "urabench/planners/search/heuristics.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
-#include "urabench/planners/search/lazy_queue.hpp"
 #include "urabench/planners/search/radix_heap.hpp"
 
 namespace {
@@ -23,7 +23,7 @@ using search::kNotQueued;
 
 using Binary = search::IndexedHeap<double>;
 using FourAry = search::IndexedHeap<double, std::less<double>, 4>;
-using Lazy = search::LazyQueue<double>;
+using Lazy = urabench::testing::LazyQueue<double>;
 using Radix = search::RadixHeap<double>;
 
 std::vector<double> random_keys(std::size_t n, std::uint32_t seed) {
@@ -126,7 +126,7 @@ void BM_AStarQueue(benchmark::State& state) {
 }
 using AStarBinary = search::IndexedHeap<search::FKey>;
 using AStarFourAry = search::IndexedHeap<search::FKey, std::less<search::FKey>, 4>;
-using AStarLazy = search::LazyQueue<search::FKey>;
+using AStarLazy = urabench::testing::LazyQueue<search::FKey>;
 using AStarRadixExact = search::RadixHeap<search::FKey, search::AStarRadix<0>>;
 using AStarRadixDefault = search::RadixHeap<search::FKey, search::AStarRadix<search::kAStarRadixDropBits>>;
 BENCHMARK_TEMPLATE(BM_AStarQueue, AStarBinary)->Unit(benchmark::kMillisecond);

@@ -7,6 +7,8 @@
 #include <random>
 #include <set>
 
+#include "urabench/planners/search/ordered_key.hpp"
+
 namespace urabench::planners::search {
 namespace {
 
@@ -124,87 +126,87 @@ TEST(IndexedHeap, RebuildWithoutTakesOutTheColdEntries) {
   }
 }
 
-// pop_leaving_hole(): the root stays empty until the next push fills it (or any other change,
-// top(), or fill_hole() fills it as pop() would). Random sequences of every operation, on a
-// binary and a 4-ary heap, against a std::set of (key, id): sizes, membership and the pop order
-// must match, and the heap must stay valid, below the hole while there is one.
+// pop() on keys that name their id (TotalFKey) leaves the root empty until the next push fills it;
+// any other change fills it first, and top() reads the minimum through it without filling it.
+// Random sequences of every operation, on a binary and a 4-ary heap, against a std::set of keys:
+// sizes, membership and the exact pop order (the order is total) must match, and the heap must
+// stay valid, below the hole while there is one.
 template <unsigned Arity>
 void check_hole_against_ordered_set(std::uint32_t seed) {
   constexpr std::uint32_t kIds = 300;
   urabench::planners::search::PositionArray pos(kIds, kNotQueued);
-  IndexedHeap<double, std::less<double>, Arity> heap(&pos);
-  std::set<std::pair<double, std::uint32_t>> reference;
-  std::map<std::uint32_t, double> key;
+  IndexedHeap<TotalFKey, std::less<TotalFKey>, Arity> heap(&pos);
+  static_assert(decltype(heap)::kDefersRootRepair);
+  const auto& reader = heap;  // top() through a const reference: it cannot fill the hole
+  std::set<TotalFKey> reference;
+  std::map<std::uint32_t, TotalFKey> key;
   std::mt19937 rng(seed);
   const auto pop_min = [&](std::uint32_t popped) {
     ASSERT_FALSE(reference.empty());
-    ASSERT_EQ(key.at(popped), reference.begin()->first);  // ties may pop in either order
-    reference.erase({key[popped], popped});
+    ASSERT_EQ(popped, reference.begin()->id());
+    reference.erase(reference.begin());
     key.erase(popped);
     ASSERT_FALSE(heap.contains(popped));
   };
-  bool hole = false;  // the test's own account of when a hole is pending
-  int pushes_into_a_hole = 0;
+  int pushes_into_a_hole = 0, tops_through_a_hole = 0;
   for (int op = 0; op < 20000; ++op) {
-    bool left_hole = false;
     const std::uint32_t id = static_cast<std::uint32_t>(rng() % kIds);
-    const double k = static_cast<double>(rng() % 200);  // many ties
+    // many ties in f and h: the id decides
+    const TotalFKey k = TotalFKey::of(static_cast<double>(rng() % 200), static_cast<float>(rng() % 2), id);
     switch (rng() % 8) {
       case 0:
-      case 1:  // the search's pattern: pop, then insert successors
+      case 1:
+      case 5:  // the search's pattern: pop, then insert successors
         if (!reference.empty()) {
-          ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop_leaving_hole()));
+          ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop()));
+          ASSERT_TRUE(heap.has_hole_for_testing());
           ASSERT_TRUE(heap.valid());  // below the hole
-          left_hole = true;
         }
         break;
       case 2:
       case 3:  // insert a new id, or update a queued one either way
-        if (key.count(id)) reference.erase({key[id], id});
-        pushes_into_a_hole += hole && !key.count(id);
+        if (key.count(id)) reference.erase(key.at(id));
+        pushes_into_a_hole += heap.has_hole_for_testing() && !key.count(id);
         if (!key.count(id) && rng() % 2 == 0) heap.push(id, k);
         else heap.push_or_update(id, k);
-        key[id] = k;
-        reference.insert({k, id});
+        key.insert_or_assign(id, k);
+        reference.insert(k);
         break;
       case 4:
         heap.remove(id);
         if (key.count(id)) {
-          reference.erase({key[id], id});
+          reference.erase(key.at(id));
           key.erase(id);
         }
         break;
-      case 5:
+      case 6:
         if (!reference.empty()) {
-          ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop()));
-        }
-        break;
-      case 6:  // top_key() fills the hole itself; fill_hole() does it explicitly
-        if (rng() % 2 == 0) heap.fill_hole();
-        if (!reference.empty()) {
-          ASSERT_EQ(heap.top_key(), reference.begin()->first);
+          const bool hole = heap.has_hole_for_testing();
+          tops_through_a_hole += hole;
+          ASSERT_EQ(reader.top_key(), *reference.begin());
+          ASSERT_EQ(reader.top_id(), reference.begin()->id());
+          ASSERT_EQ(heap.has_hole_for_testing(), hole);  // top() left it as it was
         }
         ASSERT_TRUE(heap.valid());
         break;
       default:  // a re-key of everything, as between ARA* passes
         if (op % 50 == 0) {
           heap.rebuild([&](std::uint32_t i) { return key.at(i); });
+          ASSERT_FALSE(heap.has_hole_for_testing());
           ASSERT_TRUE(heap.valid());
         }
     }
     ASSERT_EQ(heap.size(), reference.size()) << "op " << op;
     ASSERT_EQ(heap.empty(), reference.empty());
     for (std::uint32_t i = id; i < id + 3 && i < kIds; ++i) ASSERT_EQ(heap.contains(i), key.count(i) == 1);
-    hole = left_hole;
   }
   EXPECT_GT(pushes_into_a_hole, 500);
-  heap.fill_hole();
-  ASSERT_TRUE(heap.valid());
+  EXPECT_GT(tops_through_a_hole, 100);
   while (!reference.empty()) ASSERT_NO_FATAL_FAILURE(pop_min(heap.pop()));
   EXPECT_TRUE(heap.empty());
 }
 
-TEST(IndexedHeap, PopLeavingHoleMatchesOrderedSet) {
+TEST(IndexedHeap, PopLeavesAHoleOnlyForKeysThatNameTheirIdAndMatchesOrderedSet) {
   for (std::uint32_t seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE(seed);
     check_hole_against_ordered_set<2>(seed);
@@ -213,30 +215,52 @@ TEST(IndexedHeap, PopLeavingHoleMatchesOrderedSet) {
 }
 
 // A push into the hole takes the root's place: nothing else moves below a key that belongs there.
+// With a hole, top() is the entry that filling it would bring up.
 TEST(IndexedHeap, PushIntoTheHoleBecomesTheTopWhenSmallest) {
   urabench::planners::search::PositionArray pos(10, kNotQueued);
-  IndexedHeap<double, std::less<double>, 4> heap(&pos);
-  for (std::uint32_t i = 1; i < 9; ++i) heap.push(i, 10.0 * i);
-  EXPECT_EQ(heap.pop_leaving_hole(), 1u);
+  IndexedHeap<TotalFKey, std::less<TotalFKey>, 4> heap(&pos);
+  const auto key = [](std::uint32_t id, double f) { return TotalFKey::of(f, 0.0f, id); };
+  for (std::uint32_t i = 1; i < 9; ++i) heap.push(i, key(i, 10.0 * i));
+  EXPECT_EQ(heap.pop(), 1u);
+  EXPECT_TRUE(heap.has_hole_for_testing());
   EXPECT_EQ(heap.size(), 7u);
   EXPECT_EQ(pos[1], kNotQueued);
-  heap.push(9, 5.0);
+  EXPECT_EQ(heap.top_id(), 2u);
+  EXPECT_TRUE(heap.has_hole_for_testing());
+  heap.push(9, key(9, 5.0));
+  EXPECT_FALSE(heap.has_hole_for_testing());
   EXPECT_TRUE(heap.valid());
   EXPECT_EQ(heap.top_id(), 9u);
   EXPECT_EQ(heap.size(), 8u);
-  EXPECT_EQ(heap.pop_leaving_hole(), 9u);
-  EXPECT_EQ(heap.pop(), 2u);  // fills the hole first
+  EXPECT_EQ(heap.pop(), 9u);
+  EXPECT_EQ(heap.pop(), 2u);  // fills the first hole, leaves another
   EXPECT_TRUE(heap.valid());
   EXPECT_EQ(heap.size(), 6u);
+  EXPECT_EQ(heap.top_id(), 3u);
+}
+
+// Keys with ties and no id (FKey, double): pop() restores the root at once, so equal keys pop in
+// the order the layout gives, as the A* family's counters were measured with.
+TEST(IndexedHeap, PopRestoresTheRootAtOnceForKeysWithoutId) {
+  urabench::planners::search::PositionArray pos(10, kNotQueued);
+  IndexedHeap<double, std::less<double>, 4> heap(&pos);
+  static_assert(!decltype(heap)::kDefersRootRepair);
+  for (std::uint32_t i = 0; i < 9; ++i) heap.push(i, static_cast<double>(i % 3));
+  while (!heap.empty()) {
+    heap.pop();
+    EXPECT_FALSE(heap.has_hole_for_testing());
+    EXPECT_TRUE(heap.valid());
+  }
 }
 
 TEST(IndexedHeap, ClearResetsPositions) {
   urabench::planners::search::PositionArray pos(10, kNotQueued);
-  IndexedHeap<double> heap(&pos);
-  heap.push(3, 1.0);
-  heap.push(7, 2.0);
-  heap.push(5, 0.5);
-  EXPECT_EQ(heap.pop_leaving_hole(), 5u);  // a pending hole is cleared too
+  IndexedHeap<TotalFKey> heap(&pos);
+  heap.push(3, TotalFKey::of(1.0, 0.0f, 3));
+  heap.push(7, TotalFKey::of(2.0, 0.0f, 7));
+  heap.push(5, TotalFKey::of(0.5, 0.0f, 5));
+  EXPECT_EQ(heap.pop(), 5u);
+  ASSERT_TRUE(heap.has_hole_for_testing());  // a pending hole is cleared too
   heap.clear();
   EXPECT_TRUE(heap.empty());
   EXPECT_EQ(pos[3], kNotQueued);

@@ -10,16 +10,18 @@
 #include <set>
 
 #include "support/counting_new.hpp"
+#include "support/lazy_queue.hpp"
 #include "support/oracles.hpp"
 #include "urabench/planners/astar.hpp"
 #include "urabench/planners/urastar.hpp"
 #include "urabench/planners/search/best_first.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
-#include "urabench/planners/search/lazy_queue.hpp"
 #include "urabench/planners/search/radix_heap.hpp"
 
 namespace urabench::planners::search {
 namespace {
+
+using testing::LazyQueue;
 
 // Runs random push / update / remove / pop operations on queue Q and a std::set reference. With
 // monotone = true every new key is at least the last popped key (what a radix heap requires).

@@ -179,7 +179,7 @@ void DStarLiteCore::expand_until_start_consistent() {
     const bool enterable = !costs_->blocked(u);
     if (g_[u] > rhs_[u]) {
       g_[u] = rhs_[u];
-      open_.pop_leaving_hole();  // u is the top; the first neighbour inserted fills its place
+      open_.pop();  // u is the top
       marks_[u] = static_cast<std::uint8_t>((marks_[u] & kInIncons) | search_);
       if (!enterable) continue;
       // c(s, u) + g(u) for a straight and a diagonal move into u, the same sums as enter() + g.

@@ -54,7 +54,7 @@ void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
 void RraStar::search() {
   const std::uint32_t r = index(robot_);
   while (!open_.empty() && open_.top_key().f_value() < g_[r]) {
-    const std::uint32_t p = open_.pop_leaving_hole();  // the first successor inserted fills it
+    const std::uint32_t p = open_.pop();
     heap_pos_[p] = kClosed;
     ++expanded_;
     if (costs_.blocked(p)) continue;  // nothing enters p

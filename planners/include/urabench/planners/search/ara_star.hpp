@@ -105,7 +105,7 @@ std::uint64_t improve_path(OpenList& open, Space& space, double eps) {
   std::uint64_t expanded = 0;
   while (!open.empty()) {
     if (!(open.top_key().f_bits() < ordered_bits(space.goal_g() + eps * goal_h))) break;
-    const std::uint32_t s = open.pop_leaving_hole();  // the first successor inserted fills it
+    const std::uint32_t s = open.pop();
     space.close(s);
     ++expanded;
     if (!space.expandable(s)) continue;

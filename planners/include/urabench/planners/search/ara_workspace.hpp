@@ -1,8 +1,8 @@
 #pragma once
 // Per-cell state of an ARA* search (Likhachev, Gordon & Thrun 2003) reused across passes and
 // plans: g, parent and heap position per cell (GridWorkspace's storage), and the INCONS list.
-// CLOSED and INCONS membership live in the cell's stamp, which is read with g anyway (a separate
-// pass-mark array cost one more cache line per neighbour; about 2 % of URA*'s time):
+// CLOSED and INCONS membership live in the cell's stamp, which is read with g anyway (no separate
+// pass-mark array: docs/benchmarks.md, "Design notes of the search headers"):
 //   stamp <  base               not touched by this search (g, parent and heap slot are stale)
 //   stamp == base .. closed_mark - 1   touched, not CLOSED in this pass
 //   stamp == closed_mark        CLOSED in this pass

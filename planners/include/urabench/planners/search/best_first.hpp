@@ -26,7 +26,7 @@ template <unsigned DropBits>
 struct AStarRadix {
   std::uint64_t operator()(const FKey& k) const noexcept { return std::bit_cast<std::uint64_t>(k.f) >> DropBits; }
 };
-inline constexpr unsigned kAStarRadixDropBits = 20;  // 2^20 ulp = 2^-32 relative; BM_AStarQueue: 0 bits 15.5, 20 bits 18.5 M/s
+inline constexpr unsigned kAStarRadixDropBits = 20;  // 2^20 ulp = 2^-32 relative (docs/benchmarks.md)
 
 // The open lists an A*-family planner keeps: a radix heap where f is monotone (weight 1 and a
 // consistent heuristic: Dijkstra, octile, euclidean), the 4-ary indexed heap otherwise.

@@ -79,8 +79,7 @@ struct GridWorkspace {
 struct [[gnu::packed]] FKey {
   double f;
   float h;
-  // Short-circuit on purpose: f alone decides almost every comparison, and a branch-free form
-  // (f<, f==, h< always evaluated) measured about 5 % slower on URA*'s heap.
+  // Short-circuit on purpose: f alone decides almost every comparison (docs/benchmarks.md).
   friend bool operator<(const FKey& a, const FKey& b) { return a.f < b.f || (a.f == b.f && a.h < b.h); }
 };
 static_assert(sizeof(FKey) == 12);

@@ -3,6 +3,15 @@
 // changed (either way) or be removed in O(log n). The position array is owned by the caller's
 // workspace, sized to the grid, and needs no clearing between searches: an id's slot is written
 // on push and read only while the id is queued.
+//
+// Pop order: the smallest key first; among equal keys the heap's layout decides. For a key that
+// names its id (TotalFKey, KeyCarriesId) no two keys are equal, so every correct heap pops the same
+// sequence, and pop() may defer restoring the root: it leaves the root empty (a hole) for the next
+// push(), which fills it with one sift-down instead of the pop's descent plus the push's sift-up
+// (a best-first search pops a state and then inserts its successors). Every other operation fills
+// the hole first, and top() reads the minimum without filling it. For other keys pop() restores the
+// root at once, so the order among equal keys stays the one the layout gives (the A* family's
+// counters depend on it). Callers see one pop(); docs/benchmarks.md has the measurements.
 #include <cassert>
 #include <concepts>
 #include <cstdint>
@@ -44,16 +53,19 @@ class IndexedHeap {
   explicit IndexedHeap(PositionArray* positions = nullptr) : pos_(positions) {}
   void bind(PositionArray* positions) { pos_ = positions; }
 
+  // Whether pop() leaves a hole (see the header comment).
+  static constexpr bool kDefersRootRepair = KeyCarriesId<Key>;
+
   bool empty() const noexcept { return heap_.size() == hole_; }
   std::size_t size() const noexcept { return heap_.size() - hole_; }
-  // Not const: a hole left by pop_leaving_hole() is filled first.
-  const Entry& top() {
-    fill_hole();
-    assert(!heap_.empty());
-    return heap_.front();
+  // The entry pop() returns next. With a hole it is the smallest child of the empty root, the
+  // entry that filling the hole would put there.
+  const Entry& top() const {
+    assert(!empty());
+    return hole_ ? heap_[min_child(1, heap_.size())] : heap_.front();
   }
-  const Key& top_key() { return key_in(top()); }
-  std::uint32_t top_id() { return id_in(top()); }
+  const Key& top_key() const { return key_in(top()); }
+  std::uint32_t top_id() const { return id_in(top()); }
   bool contains(std::uint32_t id) const noexcept { return (*pos_)[id] >= 0; }
   const Key& key_of(std::uint32_t id) const noexcept { return key_in(heap_[static_cast<std::size_t>((*pos_)[id])]); }
   std::size_t capacity_bytes() const noexcept { return heap_.capacity() * sizeof(Entry); }
@@ -100,27 +112,13 @@ class IndexedHeap {
   }
 
   std::uint32_t pop() {
-    const std::uint32_t id = pop_leaving_hole();
-    fill_hole();
-    return id;
-  }
-
-  // pop() that leaves the root empty for the next push(), which then fills it with one sift-down
-  // from the root: a best-first search pops a state and then inserts its successors, and this
-  // saves the pop's descent to a leaf and the insert's sift-up. Every other change, top(), and
-  // fill_hole() first fill the root as pop() would; the pop order is the same either way.
-  std::uint32_t pop_leaving_hole() {
     fill_hole();
     assert(!heap_.empty());
     const std::uint32_t id = id_in(heap_.front());
     (*pos_)[id] = kNotQueued;
-    hole_ = true;
+    if constexpr (kDefersRootRepair) hole_ = true;
+    else remove_root();
     return id;
-  }
-  void fill_hole() {
-    if (!hole_) return;
-    hole_ = false;
-    remove_root();
   }
 
   void remove(std::uint32_t id) {
@@ -175,6 +173,8 @@ class IndexedHeap {
     heapify();
   }
 
+  // For tests: whether the root is a hole left by pop().
+  bool has_hole_for_testing() const noexcept { return hole_; }
   // Debug check of the heap property and the position index (below the root while it is a hole).
   bool valid() const {
     const std::size_t first = hole_ ? 1 : 0;  // a hole's slot holds a stale copy
@@ -188,6 +188,11 @@ class IndexedHeap {
   }
 
  private:
+  void fill_hole() {
+    if (!hole_) return;
+    hole_ = false;
+    remove_root();
+  }
   // Takes the root's entry out (its position already cleared) and restores the heap.
   void remove_root() {
     const Entry last = heap_.back();

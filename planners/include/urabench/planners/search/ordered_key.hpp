@@ -27,11 +27,10 @@ constexpr float from_ordered_bits(std::uint32_t o) noexcept {
 
 // FKey's order (f, then h) with the remaining ties broken by the state's id: a total order, held
 // in one 128-bit integer compared with one subtraction (cmp + sbb), which is also the whole
-// 16-byte heap entry (IndexedHeap stores a key that carries its id as the entry itself).
-// Against the 12-byte (f, h) key with the id beside it (three integer compares), URA*'s OPEN pops
-// 13 % faster (BM_PerProblem/urastar mean 5.44 -> 4.75 ms), and the pop order no longer depends
-// on the heap's layout: any correct priority queue pops the same sequence. Full (f, h) ties at
-// the top of URA*'s OPEN are rare on the MRD problems (63 in 1.85 M pops); no counter changed.
+// 16-byte heap entry (IndexedHeap stores a key that carries its id as the entry itself). Since no
+// two keys are equal, the pop order does not depend on the heap's layout: any correct priority
+// queue pops the same sequence. Measurements: docs/benchmarks.md, "Design notes of the search
+// headers".
 struct TotalFKey {
   std::uint64_t low;   // ordered_bits(h) << 32 | id
   std::uint64_t high;  // ordered_bits(f)

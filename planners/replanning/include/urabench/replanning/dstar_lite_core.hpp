@@ -11,8 +11,8 @@
 // successor (c + g) - not set to infinity, which was a defect of the authors' code.
 //
 // With an inconsistent heuristic (URD*'s) plain D* Lite may expand a state many times per search,
-// each time a neighbour popped later with a larger key lowers its rhs (about 27 times per cell in
-// URD*'s first search on a 600x600 grid). `set_bounded_reexpansion` switches on AD*'s rule
+// each time a neighbour popped later with a larger key lowers its rhs (docs/benchmarks.md has
+// the count on URD*'s first search). `set_bounded_reexpansion` switches on AD*'s rule
 // (Likhachev et al. 2005, "Anytime Dynamic A*", ComputeOrImprovePath): in one search a state is
 // expanded as overconsistent at most once (CLOSED); a closed state that becomes overconsistent
 // again goes to INCONS instead of OPEN. Underconsistent states are always queued, so cost
@@ -20,8 +20,8 @@
 // it consistent; a state is then expanded at most three times per search. INCONS joins OPEN at
 // the next search after the heuristic changed (URD*'s gamma schedule, the analogue of ARA*'s
 // decrease of epsilon), and at once, with a new CLOSED, when OPEN runs dry with no plan for the
-// robot (deferred improvements may be what connects it); not at every repair, which costs 3-4x
-// the expansions for the same plans (docs/deviations.md). With a consistent heuristic a closed
+// robot (deferred improvements may be what connects it); not at every repair, which costs more
+// expansions for the same plans (docs/deviations.md). With a consistent heuristic a closed
 // state never becomes overconsistent again within a search, so the rule changes nothing.
 #include <cstdint>
 #include <optional>
@@ -38,12 +38,10 @@ namespace urabench::replanning {
 // k2 = min(g, rhs) only breaks ties between equal k1, so it is kept as a float: a queue entry is
 // 16 bytes instead of 24 (URD*'s queue holds up to a quarter of the grid). Rounding is monotone,
 // so the order of two keys is kept or becomes a tie, and only for k2 within float precision of
-// each other, never for a cell and its successor (they differ by a move's cost). On the 147 MRD
-// traverses of D* Lite and URD* every expansion count is the same as with a double k2.
+// each other, never for a cell and its successor (they differ by a move's cost).
 // The key is URA*'s (ordered_key.hpp): (k1, k2, cell id) in one 128-bit integer, a total order,
-// in a 4-ary heap. Against the (k1, k2) double/float pair in a binary heap, D* Lite ran about 11 %
-// faster (perf gate, synthetic_dstarlite) and URD* about 10 %; on the 147 MRD traverses of D* Lite,
-// URD* and RRA* every counter stayed the same.
+// in the 4-ary OpenList. Measurements behind both choices: docs/benchmarks.md, "Design notes of
+// the search headers".
 using DStarKey = planners::search::TotalFKey;  // f_value() is k1, h_value() is k2
 
 class DStarLiteCore {
@@ -121,7 +119,7 @@ class DStarLiteCore {
   std::string check_invariants(bool check_keys = true) const;
 
  private:
-  // The per-expansion helpers are forced inline: out of line they took a quarter of URD*'s time.
+  // The per-expansion helpers are forced inline (docs/benchmarks.md: out of line they cost time).
   [[gnu::always_inline]] inline DStarKey key(std::uint32_t s) const;
   // key(start): h(s_start, s_start) = 0 for every heuristic, so no heuristic evaluation.
   [[gnu::always_inline]] inline DStarKey start_key() const;

@@ -62,9 +62,8 @@ class RraStar final : public Replanner {
   std::vector<double> g_;
   planners::search::PositionArray heap_pos_;  // >= 0 open, kNotQueued unvisited, kClosed closed
   SearchTree tree_;                     // parent = next cell towards the goal
-  // URA*'s queue (ordered_key.hpp): (f, h, cell id) in one 128-bit integer, 4-ary. Equal (f, h)
-  // now pop by cell id, not by heap layout: on the MRD traverses up to 0.1 % more or fewer
-  // expansions, the same paths, and about 10-15 % less time than FKey in a binary heap.
+  // URA*'s queue (open_list.hpp): keys (f, h, cell id), so equal (f, h) pop by cell id, not by
+  // the heap's layout (docs/benchmarks.md, "Design notes of the search headers").
   planners::search::OpenList open_;
   std::vector<std::uint32_t> removed_;  // reused buffer
   std::uint64_t expanded_ = 0;

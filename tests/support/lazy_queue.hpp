@@ -1,8 +1,9 @@
 #pragma once
 // std::priority_queue with lazy deletion, the textbook alternative to an indexed heap: decrease-key
 // and remove push nothing into the heap's middle; they leave stale entries that pop() skips. An
-// entry is live iff its id is still queued and its key is the id's current key. Kept as the
-// reference point for the queue benchmarks and usable in the A* core (same interface as
+// entry is live iff its id is still queued and its key is the id's current key. Not a library
+// queue: the reference point of the queue tests and benchmarks (tests/planners/queue_test.cpp,
+// bench/queue_bench.cpp, which includes it from here), usable in the A* core (the interface of
 // IndexedHeap). The heap grows with every update, not with the number of queued ids.
 #include <cassert>
 #include <cstdint>
@@ -12,7 +13,10 @@
 
 #include "urabench/planners/search/indexed_heap.hpp"
 
-namespace urabench::planners::search {
+namespace urabench::testing {
+
+using planners::search::kNotQueued;
+using planners::search::PositionArray;
 
 inline constexpr std::int32_t kLazyQueued = 0;  // slot value of a queued id
 
@@ -104,4 +108,4 @@ class LazyQueue {
   std::size_t live_ = 0;
 };
 
-}  // namespace urabench::planners::search
+}  // namespace urabench::testing
