@@ -60,7 +60,8 @@ struct UraModel {
 };
 
 // URA*'s search space for the ARA* core (ara_star.hpp): g, parent, CLOSED and INCONS in the
-// AraWorkspace; every cell may be left and entered.
+// AraWorkspace; every cell may be left and entered. The hooks are forced inline: the core calls
+// them up to eight times an expansion, and GCC left touch() out of line.
 struct UraSpace {
   search::AraWorkspace& ws;
   const UraModel& model;
@@ -68,25 +69,25 @@ struct UraSpace {
   std::uint32_t goal;
   SearchStats& stats;
 
-  int width() const { return model.width; }
-  int height() const { return grid_height; }
-  double goal_g() const { return ws.g_of(goal); }
-  double goal_heuristic() const { return model.heuristic(goal); }
-  double g(std::uint32_t s) const { return ws.cells.cell[s].g; }
-  bool expandable(std::uint32_t) const { return true; }
-  bool closed(std::uint32_t s) const { return ws.closed(s); }
-  void close(std::uint32_t s) { ws.close(s); }
-  void add_incons(std::uint32_t s) { ws.add_incons(s); }
-  void touch(std::uint32_t t) {
+  [[gnu::always_inline]] int width() const { return model.width; }
+  [[gnu::always_inline]] int height() const { return grid_height; }
+  [[gnu::always_inline]] double goal_g() const { return ws.g_of(goal); }
+  [[gnu::always_inline]] double goal_heuristic() const { return model.heuristic(goal); }
+  [[gnu::always_inline]] double g(std::uint32_t s) const { return ws.cells.cell[s].g; }
+  [[gnu::always_inline]] bool expandable(std::uint32_t) const { return true; }
+  [[gnu::always_inline]] bool closed(std::uint32_t s) const { return ws.closed(s); }
+  [[gnu::always_inline]] void close(std::uint32_t s) { ws.close(s); }
+  [[gnu::always_inline]] void add_incons(std::uint32_t s) { ws.add_incons(s); }
+  [[gnu::always_inline]] void touch(std::uint32_t t) {
     if (ws.touch(t)) [[unlikely]] model.check(t);
   }
-  double cost(std::uint32_t, std::uint32_t t, core::Step step) const { return model.cost(t, step.length); }
-  void improve(std::uint32_t t, double g, std::uint32_t parent) {
+  [[gnu::always_inline]] double cost(std::uint32_t, std::uint32_t t, core::Step step) const { return model.cost(t, step.length); }
+  [[gnu::always_inline]] void improve(std::uint32_t t, double g, std::uint32_t parent) {
     ws.cells.cell[t].g = g;
     ws.cells.cell[t].parent = static_cast<std::int32_t>(parent);
     ++stats.generated;
   }
-  TotalFKey key(std::uint32_t t, double g, int x, int y, double eps) const { return model.key(g, t, x, y, eps); }
+  [[gnu::always_inline]] TotalFKey key(std::uint32_t t, double g, int x, int y, double eps) const { return model.key(g, t, x, y, eps); }
 };
 
 // Between passes: INCONS joins OPEN, every key is recomputed for the new eps, CLOSED empties.

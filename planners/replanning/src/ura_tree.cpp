@@ -18,7 +18,8 @@ constexpr std::uint8_t kExpanded = 4;      // expanded in some pass: part of the
 
 // The tree's search space for the ARA* core (ara_star.hpp): g and the marks are the D* Lite
 // core's arrays on loan, the costs URD*'s; a backward search, so the cost of the move s -> t is
-// that of entering s from t, and nothing leaves a blocked cell (nothing enters it).
+// that of entering s from t, and nothing leaves a blocked cell (nothing enters it). The hooks are
+// forced inline, as URA*'s are.
 struct TreeSpace {
   const BeliefMap& belief;
   const EdgeCosts& costs;
@@ -29,28 +30,28 @@ struct TreeSpace {
   std::vector<std::uint8_t>& mark;
   std::vector<std::uint32_t>& incons;
 
-  int width() const { return belief.width(); }
-  int height() const { return belief.height(); }
+  [[gnu::always_inline]] int width() const { return belief.width(); }
+  [[gnu::always_inline]] int height() const { return belief.height(); }
   // The heuristic d(s, target) - alpha * M(s) (paper, Algorithm 1) of s = (x, y).
-  double heuristic(std::uint32_t i, int x, int y) const {
+  [[gnu::always_inline]] double heuristic(std::uint32_t i, int x, int y) const {
     const double dx = x - target.x, dy = y - target.y;
     return std::sqrt(dx * dx + dy * dy) - alpha * belief.probability(i);
   }
-  double goal_g() const { return g_[target_i]; }
-  double goal_heuristic() const { return heuristic(target_i, target.x, target.y); }
-  double g(std::uint32_t s) const { return g_[s]; }
-  bool expandable(std::uint32_t s) const { return !costs.blocked(s); }
-  bool closed(std::uint32_t s) const { return (mark[s] & kClosedInPass) != 0; }
-  void close(std::uint32_t s) { mark[s] |= kClosedInPass | kExpanded; }
-  void add_incons(std::uint32_t q) {
+  [[gnu::always_inline]] double goal_g() const { return g_[target_i]; }
+  [[gnu::always_inline]] double goal_heuristic() const { return heuristic(target_i, target.x, target.y); }
+  [[gnu::always_inline]] double g(std::uint32_t s) const { return g_[s]; }
+  [[gnu::always_inline]] bool expandable(std::uint32_t s) const { return !costs.blocked(s); }
+  [[gnu::always_inline]] bool closed(std::uint32_t s) const { return (mark[s] & kClosedInPass) != 0; }
+  [[gnu::always_inline]] void close(std::uint32_t s) { mark[s] |= kClosedInPass | kExpanded; }
+  [[gnu::always_inline]] void add_incons(std::uint32_t q) {
     if (mark[q] & kInIncons) return;
     mark[q] |= kInIncons;
     incons.push_back(q);
   }
-  void touch(std::uint32_t) const {}  // every g is infinity on loan
-  double cost(std::uint32_t s, std::uint32_t, core::Step step) const { return costs.enter(s, step.diagonal()); }
-  void improve(std::uint32_t q, double gq, std::uint32_t) { g_[q] = gq; }
-  TotalFKey key(std::uint32_t i, double gi, int x, int y, double eps) const {
+  [[gnu::always_inline]] void touch(std::uint32_t) const {}  // every g is infinity on loan
+  [[gnu::always_inline]] double cost(std::uint32_t s, std::uint32_t, core::Step step) const { return costs.enter(s, step.diagonal()); }
+  [[gnu::always_inline]] void improve(std::uint32_t q, double gq, std::uint32_t) { g_[q] = gq; }
+  [[gnu::always_inline]] TotalFKey key(std::uint32_t i, double gi, int x, int y, double eps) const {
     const double hv = heuristic(i, x, y);
     return TotalFKey::of(gi + eps * hv, static_cast<float>(hv), i);
   }
