@@ -5,14 +5,12 @@
 #include <algorithm>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/fnv1a.hpp"
 
 namespace urabench::analysis {
 namespace {
 
-std::uint64_t mix(std::uint64_t h, std::string_view s) {
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return (h ^ 0xff) * 1099511628211ull;  // separator, so ("ab","c") != ("a","bc")
-}
+std::uint64_t mix(std::uint64_t h, std::string_view s) { return core::fnv1a_field(h, s); }
 
 std::uint64_t splitmix64(std::uint64_t h) {
   h ^= h >> 30;
@@ -44,7 +42,7 @@ std::vector<Record> sorted_by_key(std::vector<Record> records) {
 
 std::uint64_t cell_seed(std::uint64_t experiment_seed, std::string_view kind, std::string_view dataset,
                         std::string_view planner, std::string_view metric) {
-  std::uint64_t h = 1469598103934665603ull ^ (experiment_seed * 0x9E3779B97F4A7C15ull);
+  std::uint64_t h = core::kRunHashBasis ^ (experiment_seed * 0x9E3779B97F4A7C15ull);
   return splitmix64(mix(mix(mix(mix(h, kind), dataset), planner), metric));
 }
 

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <string_view>
 
+#include "urabench/core/fnv1a.hpp"
+
 namespace urabench::datasets::detail {
 
 class SplitMix64 {
@@ -33,11 +35,7 @@ class SplitMix64 {
 };
 
 // FNV-1a: a stable hash of names (std::hash is not stable across libraries).
-inline std::uint64_t hash_name(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ULL;
-  return h;
-}
+inline std::uint64_t hash_name(std::string_view s) { return core::fnv1a(s); }
 
 inline std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
   return SplitMix64(a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2))).next();

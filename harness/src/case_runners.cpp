@@ -6,15 +6,12 @@
 
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/fnv1a.hpp"
 #include "urabench/planners/registry.hpp"
 
 namespace urabench::harness {
 
-std::string hash_hex(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return fmt::format("{:016x}", h);
-}
+std::string hash_hex(const std::string& s) { return fmt::format("{:016x}", core::fnv1a(s, core::kRunHashBasis)); }
 
 analysis::Record base_record(const CaseContext& c) {
   analysis::Record r;

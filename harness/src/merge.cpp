@@ -11,6 +11,7 @@
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
 #include "urabench/core/file_write.hpp"
+#include "urabench/core/fnv1a.hpp"
 #include "urabench/harness/experiment.hpp"
 #include "urabench/harness/experiment_identity.hpp"
 #include "urabench/harness/manifest.hpp"
@@ -166,9 +167,7 @@ std::string describe_missing(const std::vector<MissingCase>& missing, std::size_
 }  // namespace
 
 std::string experiment_hash(const json& experiment) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : experiment.dump()) h = (h ^ c) * 1099511628211ull;  // dump() sorts object keys
-  return fmt::format("{:016x}", h);
+  return fmt::format("{:016x}", core::fnv1a(experiment.dump(), core::kRunHashBasis));  // dump() sorts object keys
 }
 
 MergeSummary merge_runs(const MergeOptions& options) {

@@ -18,6 +18,7 @@
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/fnv1a.hpp"
 #include "urabench/datasets/dataset.hpp"
 #include "urabench/datasets/probability_source.hpp"
 #include "urabench/datasets/problems.hpp"
@@ -93,10 +94,7 @@ bool prepare_directory(const RunDirectory& dir, const RunOptions& options, const
   return manifest->value("save_paths", false);
 }
 
-std::uint64_t mix(std::uint64_t h, const std::string& s) {
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return (h ^ 0xff) * 1099511628211ull;  // separator, so ("ab","c") != ("a","bc")
-}
+std::uint64_t mix(std::uint64_t h, const std::string& s) { return core::fnv1a_field(h, s); }
 
 // All problems of one image, with the image's record; maps are loaded once per image.
 struct ImageWork {
@@ -134,7 +132,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 
 std::uint64_t case_seed(std::uint64_t run_seed, const std::string& a, const std::string& b, const std::string& c,
                         const std::string& d) {
-  std::uint64_t h = 1469598103934665603ull ^ (run_seed * 0x9E3779B97F4A7C15ull);
+  std::uint64_t h = core::kRunHashBasis ^ (run_seed * 0x9E3779B97F4A7C15ull);
   h = mix(mix(mix(mix(h, a), b), c), d);
   // splitmix64 finaliser for well-spread bits
   h ^= h >> 30;

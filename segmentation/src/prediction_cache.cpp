@@ -10,33 +10,20 @@
 #include <unistd.h>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/fnv1a.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/core/npy.hpp"
 
 namespace urabench::segmentation {
-namespace {
-
-constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
-constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
-std::uint64_t fnv1a(std::uint64_t h, const char* data, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= kFnvPrime;
-  }
-  return h;
-}
-
-}  // namespace
 
 std::string file_hash(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw core::InputError(fmt::format("{}: cannot read", file.string()));
-  std::uint64_t h = kFnvOffset;
+  std::uint64_t h = core::kFnv1aOffsetBasis;
   std::array<char, 1 << 16> buf;
   while (in) {
     in.read(buf.data(), buf.size());
-    h = fnv1a(h, buf.data(), static_cast<std::size_t>(in.gcount()));
+    h = core::fnv1a(std::string_view(buf.data(), static_cast<std::size_t>(in.gcount())), h);
   }
   return fmt::format("{:016x}", h);
 }
@@ -46,7 +33,7 @@ std::string tiling_key(const TilingOptions& t) { return fmt::format("tile={},ove
 std::string PredictionCache::key(const std::string& model_hash, const std::string& image_hash,
                                  const std::string& options) {
   const std::string all = model_hash + "|" + image_hash + "|" + options;
-  return fmt::format("{:016x}", fnv1a(kFnvOffset, all.data(), all.size()));
+  return fmt::format("{:016x}", core::fnv1a(all));
 }
 
 std::optional<core::ProbabilityGrid> PredictionCache::find(const std::string& key) const {

@@ -71,13 +71,14 @@ template <class Visit>
   }(std::make_index_sequence<kEightNeighbours.size()>{});
 }
 
-// Octile distance: the exact shortest 8-connected path length on an obstacle-free grid.
+// Octile distance: the exact shortest 8-connected path length on an obstacle-free grid, for the
+// absolute offsets dx, dy >= 0: (sqrt(2) - 1) * min + max. The one formula of the A* family's and
+// the replanners' octile heuristics.
+inline double octile_distance(double dx, double dy) {
+  return dx < dy ? (kSqrt2 - 1.0) * dx + dy : (kSqrt2 - 1.0) * dy + dx;
+}
 inline double octile_distance(Cell a, Cell b) {
-  const int dx = a.x > b.x ? a.x - b.x : b.x - a.x;
-  const int dy = a.y > b.y ? a.y - b.y : b.y - a.y;
-  const int lo = dx < dy ? dx : dy;
-  const int hi = dx < dy ? dy : dx;
-  return (kSqrt2 - 1.0) * lo + hi;
+  return octile_distance(a.x > b.x ? a.x - b.x : b.x - a.x, a.y > b.y ? a.y - b.y : b.y - a.y);
 }
 
 double euclidean_distance(Cell a, Cell b);

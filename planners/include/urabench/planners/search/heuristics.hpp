@@ -22,8 +22,7 @@ std::string to_string(HeuristicKind kind);
 struct OctileHeuristic {
   core::Cell goal;
   double operator()(int x, int y) const {
-    const double dx = std::abs(x - goal.x), dy = std::abs(y - goal.y);
-    return dx < dy ? (core::kSqrt2 - 1.0) * dx + dy : (core::kSqrt2 - 1.0) * dy + dx;
+    return core::octile_distance(std::abs(x - goal.x), std::abs(y - goal.y));
   }
 };
 struct EuclideanHeuristic {

@@ -38,7 +38,7 @@ struct ReplanHeuristic {
     switch (kind) {
       case Kind::zero: return 0.0;
       case Kind::euclidean: return std::sqrt(dx * dx + dy * dy);
-      case Kind::octile: return dx < dy ? (core::kSqrt2 - 1.0) * dx + dy : (core::kSqrt2 - 1.0) * dy + dx;
+      case Kind::octile: return core::octile_distance(dx, dy);
       case Kind::urd_paper:
       case Kind::urd_authors: break;
     }

@@ -1,0 +1,34 @@
+#pragma once
+// 64-bit FNV-1a (Fowler, Noll & Vo): the stable hash of names, parameters, experiments and files
+// (std::hash is not stable across libraries or runs). One byte at a time: h = (h ^ byte) * prime.
+// Incremental: hashing a, then b from the result, equals hashing a + b.
+#include <cstdint>
+#include <string_view>
+
+namespace urabench::core {
+
+inline constexpr std::uint64_t kFnv1aPrime = 1099511628211ull;
+// FNV's 64-bit offset basis.
+inline constexpr std::uint64_t kFnv1aOffsetBasis = 14695981039346656037ull;
+// The basis of the run hashes (params_hash, the experiment and identity hashes, case and table
+// seeds): FNV's offset basis with its last digit missing, a slip in the first run directories.
+// It hashes as well as any odd basis and is kept, so that the hashes, resume keys and seeds of
+// every existing run stay what they are.
+inline constexpr std::uint64_t kRunHashBasis = 1469598103934665603ull;
+
+constexpr std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = kFnv1aOffsetBasis) noexcept {
+  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * kFnv1aPrime;
+  return h;
+}
+
+// One field of a composite hash: the field's bytes, then a 0xff byte (which UTF-8 text never
+// contains), so that ("ab", "c") and ("a", "bc") hash apart.
+constexpr std::uint64_t fnv1a_field(std::uint64_t h, std::string_view field) noexcept {
+  return fnv1a("\xff", fnv1a(field, h));
+}
+
+static_assert(fnv1a("") == kFnv1aOffsetBasis);
+static_assert(fnv1a("a") == 0xaf63dc4c8601ec8cull);  // FNV's published test vector
+static_assert(fnv1a("foobar") == 0x85944171f73967e8ull);
+
+}  // namespace urabench::core
