@@ -66,15 +66,12 @@ void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell g
 void RraStar::search() {
   const std::uint32_t r = index(robot_);
   while (!open_.empty() && open_.top_key().f_value() < g_[r]) {
-    const std::uint32_t p = open_.pop_leaving_hole();  // the first successor inserted fills it
+    const std::uint32_t p = open_.pop();
     heap_pos_[p] = kClosed;
     ++expanded_;
     // With f-only parents g(robot) may stay above the best f found for it: the authors stop when
     // the robot cell comes off OPEN.
-    if (params_.f_only_better_parent && p == r) {
-      open_.fill_hole();
-      break;
-    }
+    if (params_.f_only_better_parent && p == r) break;  // the heap repairs its root on its next use
     if (costs_.blocked(p)) continue;  // nothing enters p
     const int px = static_cast<int>(p % static_cast<std::uint32_t>(width_));
     const int py = static_cast<int>(p / static_cast<std::uint32_t>(width_));

@@ -11,8 +11,7 @@
 #include <vector>
 
 #include "urabench/planners/search/grid_workspace.hpp"
-#include "urabench/planners/search/indexed_heap.hpp"
-#include "urabench/planners/search/ordered_key.hpp"
+#include "urabench/planners/search/open_list.hpp"
 #include "urabench/replanning/edge_costs.hpp"
 #include "urabench/replanning/replan_heuristic.hpp"
 #include "urabench/replanning/replanner.hpp"
@@ -83,10 +82,9 @@ class RraStar final : public Replanner {
   std::vector<double> g_;
   planners::search::PositionArray heap_pos_;  // >= 0 open, kNotQueued unvisited, kClosed closed
   SearchTree tree_;                     // parent = next cell towards the goal
-  // URA*'s queue (ordered_key.hpp): (f, h, cell id) in one 128-bit integer, 4-ary. Equal (f, h)
-  // now pop by cell id, not by heap layout: on the MRD traverses up to 0.1 % more or fewer
-  // expansions, the same paths, and about 10-15 % less time than FKey in a binary heap.
-  planners::search::IndexedHeap<planners::search::TotalFKey, std::less<planners::search::TotalFKey>, 4> open_;
+  // URA*'s queue (open_list.hpp): keys (f, h, cell id), so equal (f, h) pop by cell id, not by
+  // the heap's layout (docs/benchmarks.md, "Design notes of the search headers").
+  planners::search::OpenList open_;
   std::vector<std::uint32_t> removed_;  // reused buffer
   std::uint64_t expanded_ = 0;
   std::uint64_t repairs_ = 0;
