@@ -43,7 +43,14 @@ replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
 
 nlohmann::json effective_simulation(const nlohmann::json& simulation) {
   const replanning::SimulationOptions o = simulation_options(simulation);
-  return {{"sensor_radius", o.sensor_radius}, {"sensor_rays", o.sensor_rays}, {"max_steps", o.max_steps}};
+  // Every option that changes what a replanner sees or what its record counts, so that --resume with
+  // another value is refused (the sensor's ray pattern and what it writes decide URD*'s runs).
+  return {{"sensor_radius", o.sensor_radius},
+          {"sensor_rays", o.sensor_rays},
+          {"max_steps", o.max_steps},
+          {"sensor_pattern", replanning::to_string(o.sensor_pattern)},
+          {"sensor_writes", o.sensor_obstacles_only ? "obstacles" : "all"},
+          {"counting", o.authors_counting ? "authors" : "urabench"}};
 }
 
 PlannerSet::PlannerSet(const std::vector<PlannerBlueprint>& blueprints) : blueprints_(&blueprints) {
