@@ -21,6 +21,7 @@ using search::TotalFKey;
 struct UraModel {
   const float* m;
   int width;
+  int height;
   core::Cell goal;
   UraStarParams params;
   std::string_view planner;
@@ -52,11 +53,16 @@ struct UraModel {
   }
   TotalFKey key(double g, std::uint32_t s, int x, int y, double eps) const {
     const double h = heuristic(s, x, y);
+    if (params.authors_ties) [[unlikely]] {
+      // x * height + y < 2^32: the grid has at most 20000^2 cells.
+      return TotalFKey::with_tie(g + eps * h, static_cast<std::uint32_t>(x) * static_cast<std::uint32_t>(height) +
+                                                  static_cast<std::uint32_t>(y), s);
+    }
     return TotalFKey::of(g + eps * h, static_cast<float>(h), s);
   }
   TotalFKey key(double g, std::uint32_t s, double eps) const {
-    const double h = heuristic(s);
-    return TotalFKey::of(g + eps * h, static_cast<float>(h), s);
+    const auto w = static_cast<std::uint32_t>(width);
+    return key(g, s, static_cast<int>(s % w), static_cast<int>(s / w), eps);
   }
 };
 
@@ -152,7 +158,8 @@ double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, st
 nlohmann::json UraStarParams::to_json() const {
   return {{"alpha", alpha},   {"epsilon0", epsilon0},       {"epsilon_step", epsilon_step},
           {"w_p", w_p},       {"w_d", w_d},
-          {"time_budget_s", time_budget_s}, {"count_expanded", count_heap_pops ? "heap_pops" : "states"}};
+          {"time_budget_s", time_budget_s}, {"count_expanded", count_heap_pops ? "heap_pops" : "states"},
+          {"tie_breaking", authors_ties ? "authors" : "h"}};
 }
 
 UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
@@ -167,8 +174,13 @@ UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::st
       .read("w_d", p.w_d, core::closed(0.0, 1e9))
       .read("time_budget_s", p.time_budget_s, core::closed(0.0, 1e9));
   std::string counting = p.count_heap_pops ? "heap_pops" : "states";
-  reader.read("count_expanded", counting);
+  std::string ties = p.authors_ties ? "authors" : "h";
+  reader.read("count_expanded", counting).read("tie_breaking", ties);
   reader.finish();
+  if (ties != "h" && ties != "authors") {
+    throw core::InputError(planner + ": tie_breaking must be \"h\" or \"authors\", got \"" + ties + "\"");
+  }
+  p.authors_ties = ties == "authors";
   if (counting != "states" && counting != "heap_pops") {
     throw core::InputError(planner + ": count_expanded must be \"states\" or \"heap_pops\", got \"" + counting + "\"");
   }
@@ -196,7 +208,7 @@ PlanResult UraStar::plan(const PlanningProblem& problem) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const core::ProbabilityGrid& m = *problem.probability;
-  const UraModel model{m.data(), m.width(), problem.goal, params_, name_};
+  const UraModel model{m.data(), m.width(), m.height(), problem.goal, params_, name_};
   const auto start = static_cast<std::uint32_t>(m.index(problem.start));
   const auto goal = static_cast<std::uint32_t>(m.index(problem.goal));
   const std::vector<double> schedule = params_.epsilon_schedule();

@@ -39,6 +39,13 @@ TEST(UraStarAuthors, LengthAndHeapPopsAsTheAuthors) {
     EXPECT_EQ(pops.path, states.path) << ref.image;
     EXPECT_EQ(static_cast<double>(pops.stats.expanded), theirs) << ref.image;
     EXPECT_GT(std::abs(static_cast<double>(states.stats.expanded) - theirs), 0.05 * theirs) << ref.image;
+    // With their heapq's tie order too (paper-authors.toml): the same length and count.
+    const PlanResult xy = make_static_planner("urastar", {{"epsilon0", 1.0}, {"count_expanded", "heap_pops"},
+                                                          {"tie_breaking", "authors"}})->plan(problem);
+    ASSERT_TRUE(xy.reached_goal);
+    EXPECT_NEAR(analysis::measure_path(xy.path, true, p.start, p.goal, &p.truth).path_length,
+                out->at("path_length").get<double>(), 1e-6) << ref.image;
+    EXPECT_EQ(static_cast<double>(xy.stats.expanded), theirs) << ref.image;
   }
 }
 
@@ -46,6 +53,26 @@ TEST(UraStarAuthors, CountingIsCheckedAndRecorded) {
   EXPECT_THROW(make_static_planner("urastar", {{"count_expanded", "pushes"}}), core::InputError);
   EXPECT_EQ(make_static_planner("urastar", {{"count_expanded", "heap_pops"}})->parameters().at("count_expanded"), "heap_pops");
   EXPECT_EQ(make_static_planner("urastar")->parameters().at("count_expanded"), "states");
+}
+
+// tie_breaking = "authors" orders equal keys as their heapq entries (f, (x, y)) do. On a uniform
+// map with a step-length cost every order of the 7 diagonal and 11 straight moves costs the same:
+// both rules return a cheapest path, and they return different ones (so the switch is not inert).
+TEST(UraStarAuthors, TieBreakingPicksAnotherOfTheEquallyCheapPaths) {
+  const core::ProbabilityGrid m(30, 30, 0.5f);
+  const PlanningProblem problem{&m, {2, 2}, {20, 9}, 0};
+  const nlohmann::json base = {{"epsilon0", 1.0}, {"w_d", 1.0}};
+  nlohmann::json authors = base;
+  authors["tie_breaking"] = "authors";
+  const PlanResult h = make_static_planner("urastar", base)->plan(problem);
+  const PlanResult xy = make_static_planner("urastar", authors)->plan(problem);
+  ASSERT_TRUE(h.reached_goal);
+  ASSERT_TRUE(xy.reached_goal);
+  EXPECT_NEAR(h.cost, xy.cost, 1e-9);
+  EXPECT_NE(h.path, xy.path);
+  EXPECT_THROW(make_static_planner("urastar", {{"tie_breaking", "fifo"}}), core::InputError);
+  EXPECT_EQ(make_static_planner("urastar", authors)->parameters().at("tie_breaking"), "authors");
+  EXPECT_EQ(make_static_planner("urastar")->parameters().at("tie_breaking"), "h");
 }
 
 }  // namespace

@@ -134,7 +134,8 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
 // The authors' RRA* (RRA.py): diagonal moves cost 1 (linkCostGrabber), repairs only when the next
 // cell of its path is a sensed obstacle, only f taken from a better parent, Euclidean keys.
 const nlohmann::json kRraStarAuthors = {
-    {"diagonal_cost", 1.0}, {"repair", "next_blocked"}, {"better_parent", "f_only"}, {"heuristic", "euclidean"}};
+    {"diagonal_cost", 1.0}, {"repair", "next_blocked"}, {"better_parent", "f_only"}, {"heuristic", "euclidean"},
+    {"tie_breaking", "authors"}};
 
 // Their trajectory lists the robot cell again after every repair (the cell it stood on when the
 // next cell turned out blocked): its moves are the steps between different cells.
@@ -211,6 +212,9 @@ TEST(AuthorsMode, RraStarSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(defaults.at("diagonal_cost").get<double>(), std::sqrt(2.0));
   EXPECT_EQ(defaults.at("repair"), "on_change");
   EXPECT_EQ(defaults.at("better_parent"), "g_and_parent");
+  EXPECT_THROW(make_replanner("rrastar", {{"tie_breaking", "fifo"}}), core::InputError);
+  EXPECT_EQ(make_replanner("rrastar", {{"tie_breaking", "authors"}})->parameters().at("tie_breaking"), "authors");
+  EXPECT_EQ(defaults.at("tie_breaking"), "h");
 }
 
 // The authors' URD* (URD.py): their u(s) and gamma measured from the original start (or the last

@@ -14,7 +14,8 @@ nlohmann::json RraStarParams::to_json() const {
           {"heuristic", to_string(heuristic)},
           {"diagonal_cost", diagonal_cost},
           {"repair", repair_when_next_blocked ? "next_blocked" : "on_change"},
-          {"better_parent", f_only_better_parent ? "f_only" : "g_and_parent"}};
+          {"better_parent", f_only_better_parent ? "f_only" : "g_and_parent"},
+          {"tie_breaking", authors_ties ? "authors" : "h"}};
 }
 
 RraStarParams RraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
@@ -24,8 +25,11 @@ RraStarParams RraStarParams::with(const nlohmann::json& overrides, const std::st
   reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold, detail::kBeliefThresholdRange).read("heuristic", heuristic_name);
   std::string repair = p.repair_when_next_blocked ? "next_blocked" : "on_change";
   std::string parent = p.f_only_better_parent ? "f_only" : "g_and_parent";
+  std::string ties = p.authors_ties ? "authors" : "h";
   reader.read("diagonal_cost", p.diagonal_cost, core::closed(1.0, 2.0)).read("repair", repair).read("better_parent", parent);
+  reader.read("tie_breaking", ties);
   reader.finish();
+  p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "h", "authors");
   p.repair_when_next_blocked = detail::finish_choice(planner, "repair", repair, "on_change", "next_blocked");
   p.f_only_better_parent = detail::finish_choice(planner, "better_parent", parent, "g_and_parent", "f_only");
   detail::finish_belief(planner, belief_name, p.belief);
@@ -37,8 +41,16 @@ RraStar::RraStar(RraStarParams params, std::string name) : name_(std::move(name)
 
 planners::search::TotalFKey RraStar::key(std::uint32_t s) const {
   const core::Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
-  const double h = h_(robot_, c);
-  return planners::search::TotalFKey::of(g_[s] + h, static_cast<float>(h), s);
+  return key_of(g_[s], h_(robot_, c), s, c.x, c.y);
+}
+
+planners::search::TotalFKey RraStar::key_of(double g, double h, std::uint32_t s, int x, int y) const {
+  if (params_.authors_ties) {
+    // x * height + y < 2^32: the grid has at most 20000^2 cells.
+    return planners::search::TotalFKey::with_tie(
+        g + h, static_cast<std::uint32_t>(x) * static_cast<std::uint32_t>(height_) + static_cast<std::uint32_t>(y), s);
+  }
+  return planners::search::TotalFKey::of(g + h, static_cast<float>(h), s);
 }
 
 void RraStar::initialise(const BeliefMap& belief, core::Cell start, core::Cell goal) {
@@ -88,7 +100,7 @@ void RraStar::search() {
         const double hs = h_(robot_, core::Cell{nx, ny});
         if (gs + hs < open_.key_of(s).f_value()) {
           tree_.set_parent(s, p);
-          open_.push_or_update(s, planners::search::TotalFKey::of(gs + hs, static_cast<float>(hs), s));
+          open_.push_or_update(s, key_of(gs, hs, s, nx, ny));
         }
         continue;
       }

@@ -31,6 +31,10 @@ struct UraStarParams {
   // again and its stale entry is popped and counted too; meant for their single pass,
   // epsilon0 = 1). Paths and costs are the same either way.
   bool count_heap_pops = false;
+  // tie_breaking: among equal keys f, "h" (the smaller h, then the cell index y * width + x) or
+  // "authors" (their heapq entries (f, (x, y)): the smaller x, then the smaller y). Decides which
+  // of several equally cheap paths is returned; the cost is the same.
+  bool authors_ties = false;
 
   nlohmann::json to_json() const;
   // Applies overrides (keys as the fields) on top of *this; throws core::InputError.

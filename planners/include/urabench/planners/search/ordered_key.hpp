@@ -39,6 +39,10 @@ struct TotalFKey {
   static constexpr TotalFKey of(double f, float h, std::uint32_t id) noexcept {
     return {(std::uint64_t{ordered_bits(h)} << 32) | id, ordered_bits(f)};
   }
+  // The same order with another second key in place of h: `tie` (smaller first), then the id.
+  static constexpr TotalFKey with_tie(double f, std::uint32_t tie, std::uint32_t id) noexcept {
+    return {(std::uint64_t{tie} << 32) | id, ordered_bits(f)};
+  }
   constexpr std::uint32_t id() const noexcept { return static_cast<std::uint32_t>(low); }
   constexpr std::uint64_t f_bits() const noexcept { return high; }  // ordered_bits(f)
   constexpr double f_value() const noexcept { return from_ordered_bits(high); }

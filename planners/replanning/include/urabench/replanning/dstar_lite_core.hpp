@@ -11,8 +11,9 @@
 // successor (c + g) - not set to infinity, which was a defect of the authors' code.
 //
 // With an inconsistent heuristic (URD*'s) plain D* Lite may expand a state many times per search,
-// each time a neighbour popped later with a larger key lowers its rhs (about 27 times per cell in
-// URD*'s first search on a 600x600 grid). `set_bounded_reexpansion` switches on AD*'s rule
+// each time a neighbour popped later with a larger key lowers its rhs (in issue 19's reference run
+// one URD* first search on a 600x600 grid made 68 M expansions, about 189 per cell, and the bound
+// below saved 142x there). `set_bounded_reexpansion` switches on AD*'s rule
 // (Likhachev et al. 2005, "Anytime Dynamic A*", ComputeOrImprovePath): in one search a state is
 // expanded as overconsistent at most once (CLOSED); a closed state that becomes overconsistent
 // again goes to INCONS instead of OPEN. Underconsistent states are always queued, so cost

@@ -37,9 +37,12 @@ struct RraStarParams {
   // its descendants are costed from the old g. The resumed search then stops when the robot cell
   // is taken off OPEN, as theirs does.
   bool f_only_better_parent = false;
+  // tie_breaking: among equal f, "h" (the smaller h, then the cell index y * width + x) or
+  // "authors" (RRA.py's heapq entries (f, (x, y)): the smaller x, then the smaller y).
+  bool authors_ties = false;
 
   nlohmann::json to_json() const;
-  // Keys: belief, belief_threshold, heuristic, diagonal_cost, repair, better_parent.
+  // Keys: belief, belief_threshold, heuristic, diagonal_cost, repair, better_parent, tie_breaking.
   RraStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
 };
 
@@ -63,6 +66,8 @@ class RraStar final : public Replanner {
   std::size_t workspace_bytes() const override;
 
  private:
+  // The queue key of cell s = (x, y) with cost-to-come g and heuristic h, as tie_breaking says.
+  planners::search::TotalFKey key_of(double g, double h, std::uint32_t s, int x, int y) const;
   std::uint32_t index(core::Cell c) const { return static_cast<std::uint32_t>(c.y * width_ + c.x); }
   planners::search::TotalFKey key(std::uint32_t s) const;
   void search();
