@@ -7,7 +7,9 @@
 // ARA*'s ImprovePath; OPEN and INCONS carry over between passes as in ARA* (the authors' code never
 // runs a second pass and leaves eps out of the priority: PAPER-FACTS.md section 5).
 // With alpha = 0 and w_d >= 1 the heuristic is admissible and consistent, and every pass is
-// eps-suboptimal; with the paper's alpha = 1000 the heuristic is a traversability bias, not a bound.
+// eps-suboptimal; with the paper's alpha = 1000 the heuristic is a traversability bias, not a bound,
+// and a later pass need not be cheaper (on 37 of the 49 MRD problems the 8 passes end above a single
+// eps = 1 search: docs/deviations.md). plan() returns the cheapest path over its passes.
 #include <string>
 #include <vector>
 
