@@ -7,7 +7,9 @@
 // ARA*'s ImprovePath; OPEN and INCONS carry over between passes as in ARA* (the authors' code never
 // runs a second pass and leaves eps out of the priority: PAPER-FACTS.md section 5).
 // With alpha = 0 and w_d >= 1 the heuristic is admissible and consistent, and every pass is
-// eps-suboptimal; with the paper's alpha = 1000 the heuristic is a traversability bias, not a bound.
+// eps-suboptimal; with the paper's alpha = 1000 the heuristic is a traversability bias, not a bound,
+// and a later pass need not be cheaper (on 37 of the 49 MRD problems the 8 passes end above a single
+// eps = 1 search: docs/deviations.md). plan() returns the cheapest path over its passes.
 #include <string>
 #include <vector>
 
@@ -30,6 +32,10 @@ struct UraStarParams {
   // again and its stale entry is popped and counted too; meant for their single pass,
   // epsilon0 = 1). Paths and costs are the same either way.
   bool count_heap_pops = false;
+  // tie_breaking: among equal keys f, "h" (the smaller h, then the cell index y * width + x) or
+  // "authors" (their heapq entries (f, (x, y)): the smaller x, then the smaller y). Decides which
+  // of several equally cheap paths is returned; the cost is the same.
+  bool authors_ties = false;
 
   nlohmann::json to_json() const;
   // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
