@@ -133,6 +133,7 @@ void draw_line_plot(PlotCanvas& c, const LinePlot& plot) {
   // Legend inside the frame, top right, one line per series.
   double y = f.top_left.y + 16;
   for (const Series& s : plot.series) {
+    if (s.label.empty()) continue;  // unlabelled series (e.g. a sweep's marks) stay out of the legend
     const double x = f.bottom_right.x - 190;
     c.line({x, y - 4}, {x + 22, y - 4}, s.colour, 3);
     c.text({x + 28, y}, s.label, 12, Anchor::start, kBlack);

@@ -21,14 +21,13 @@ LinePlot sweep_plot(const std::string& title, const std::string& metric, const s
   }
   for (const SweepMark& m : marks) {
     auto [it, fresh] = colours.try_emplace(m.planner, series_colour(colours.size()));
-    plot.series.push_back({fmt::format("{} ({})", display_name(m.planner), mark_label), {m.iou}, {m.value}, it->second,
-                           false, true});
+    plot.series.push_back({"", {m.iou}, {m.value}, it->second, false, true});
     xs.push_back(m.iou);
     ys.push_back(m.value);
   }
   if (!marks.empty()) {
-    plot.notes.push_back(fmt::format("lines: simulated maps of the sweep; single markers: {} (IoU {:.2f})", mark_label,
-                                     marks.front().iou));
+    plot.notes.push_back(fmt::format("lines: the sweep's maps; single markers, in each planner's colour: {} (IoU {:.2f})",
+                                     mark_label, marks.front().iou));
   }
   plot.x = fit_axis("IoU of the traversable class in the planning map (threshold 0.5)", xs);
   plot.y = fit_axis(metric, ys);

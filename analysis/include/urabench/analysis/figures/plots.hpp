@@ -36,7 +36,7 @@ struct PlotFrame {
 PlotFrame plot_frame(int width, int height, const Axis& x, const Axis& y, std::size_t note_lines = 0);
 
 struct Series {
-  std::string label;
+  std::string label;  // empty: not in the legend
   std::vector<double> x, y;
   Colour colour;
   bool line = true;

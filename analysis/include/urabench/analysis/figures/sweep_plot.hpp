@@ -20,7 +20,7 @@ struct SweepMark {
 };
 
 // Series in the order of `curves`; a mark takes its planner's colour (a planner without a curve gets
-// the next colour). `mark_label` names the marked run in the legend and in a note.
+// the next colour) and stays out of the legend; `mark_label` names the marked run in a note.
 LinePlot sweep_plot(const std::string& title, const std::string& metric, const std::vector<SweepCurve>& curves,
                     const std::vector<SweepMark>& marks, const std::string& mark_label);
 
