@@ -76,7 +76,8 @@ std::vector<MapScore> score_maps(const nlohmann::json& source_config, std::uint6
   }
   std::vector<MapScore> out;
   std::vector<datasets::ImageRecord> records_of;
-  for (const auto& [key, s] : images) {
+  for (const auto& entry : images) {
+    const MapScore& s = entry.second;  // a named reference: clang's lambdas cannot capture a structured binding
     out.push_back(s);
     const auto& listing = listings[{s.dataset, s.split}];
     const auto it = std::find_if(listing.begin(), listing.end(), [&](const auto& r) { return r.stem == s.image; });
