@@ -142,12 +142,13 @@ cv::Mat noise_field(int w, int h, const PerceptionErrorModel& m, SplitMix64& rng
 
 PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   const std::string what = "probability source 'simulated'";
-  detail::require_known_keys(config, {"recall", "iou", "thin_fraction", "miss_radius", "false_radius", "boundary_blur", "confidence",
+  detail::require_known_keys(config, {"recall", "recall_spread", "iou", "thin_fraction", "miss_radius", "false_radius", "boundary_blur", "confidence",
                                       "noise", "noise_scale", "calibration_passes"},
                              what);
   PerceptionErrorModel m;
   // Radii and scales in cells; calibration_passes bounds a loop over the whole image.
   detail::read_number(config, "recall", m.recall, core::closed(0.0, 1.0), what);
+  detail::read_number(config, "recall_spread", m.recall_spread, core::closed(0.0, 1.0), what);
   detail::read_number(config, "iou", m.iou, core::closed(0.0, 1.0), what);
   detail::read_number(config, "thin_fraction", m.thin_fraction, core::closed(0.0, 1.0), what);
   detail::read_number(config, "miss_radius", m.miss_radius, core::above(0.0, 1000.0), what);
@@ -161,11 +162,14 @@ PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
 }
 
 nlohmann::json to_json(const PerceptionErrorModel& m) {
-  return {{"recall", m.recall},         {"iou", m.iou},
+  nlohmann::json j = {{"recall", m.recall},         {"iou", m.iou},
           {"thin_fraction", m.thin_fraction}, {"miss_radius", m.miss_radius}, {"false_radius", m.false_radius},
           {"boundary_blur", m.boundary_blur}, {"confidence", m.confidence},
           {"noise", m.noise},           {"noise_scale", m.noise_scale},
           {"calibration_passes", m.calibration_passes}};
+  // Only when used, so that the identity of experiments without it stays as it was.
+  if (m.recall_spread > 0.0) j["recall_spread"] = m.recall_spread;
+  return j;
 }
 
 SegmentationScore score_prediction(const core::ProbabilityGrid& probability, const core::BinaryGrid& truth,
@@ -196,7 +200,12 @@ core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const P
 
   SplitMix64 noise_rng(detail::mix_seed(seed, 3));
   const cv::Mat noise = noise_field(w, h, model, noise_rng);
-  double recall = model.recall, iou = model.iou;
+  double target_recall = model.recall;
+  if (model.recall_spread > 0.0) {
+    SplitMix64 spread_rng(detail::mix_seed(seed, 5));
+    target_recall = std::clamp(model.recall + model.recall_spread * spread_rng.normal(), 0.02, 1.0);
+  }
+  double recall = target_recall, iou = model.iou;
   core::ProbabilityGrid out;
   for (int pass = 0; pass <= model.calibration_passes; ++pass) {
     // The same streams every pass: a pass differs from the last only by its amounts.
@@ -215,7 +224,7 @@ core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const P
     out = soften(pred, w, h, model, noise);
     if (pass == model.calibration_passes || traversable.empty()) break;
     const SegmentationScore s = score_prediction(out, truth);
-    recall = std::clamp(recall + (model.recall - s.recall), 0.0, 1.0);
+    recall = std::clamp(recall + (target_recall - s.recall), 0.0, 1.0);
     iou = std::clamp(iou + (model.iou - s.mean_iou), 0.0, 1.0);
   }
   return out;

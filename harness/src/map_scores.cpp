@@ -26,7 +26,9 @@ constexpr const char* kHeader =
     "dataset,split,image,grid_width,grid_height,recall,iou_traversable,mean_iou,mean_probability_traversable,"
     "mean_probability_blocked";
 
-MapScore score_one(const datasets::SceneMaps& maps, MapScore s) {
+using Problems = std::vector<std::pair<core::Cell, core::Cell>>;
+
+MapScore score_one(const datasets::SceneMaps& maps, MapScore s, const Problems& problems) {
   if (maps.ground_truth.size() == 0) {
     throw InputError(fmt::format("{}/{}: the map has no ground truth to score it against", s.dataset, s.image));
   }
@@ -47,6 +49,7 @@ MapScore score_one(const datasets::SceneMaps& maps, MapScore s) {
   const std::size_t n_off = maps.ground_truth.size() - n_on;
   s.mean_probability_traversable = n_on > 0 ? on / static_cast<double>(n_on) : 0.0;
   s.mean_probability_blocked = n_off > 0 ? off / static_cast<double>(n_off) : 0.0;
+  s.structure = analysis::measure_map_structure(maps.probability, maps.ground_truth, problems);
   return s;
 }
 
@@ -57,8 +60,10 @@ std::vector<MapScore> score_maps(const nlohmann::json& source_config, std::uint6
                                  const std::optional<fs::path>& data_root) {
   using Key = std::tuple<std::string, std::string, std::string>;
   std::map<Key, MapScore> images;
+  std::map<Key, std::map<int, std::pair<core::Cell, core::Cell>>> problems;  // by problem number: one per problem
   for (const analysis::Record& r : records) {
     if (!r.error.empty()) continue;
+    problems[{r.dataset, r.split, r.image}][r.problem] = {{r.start_x, r.start_y}, {r.goal_x, r.goal_y}};
     MapScore& s = images[{r.dataset, r.split, r.image}];
     s.dataset = r.dataset, s.split = r.split, s.image = r.image;
     s.grid_width = r.grid_width, s.grid_height = r.grid_height;
@@ -76,9 +81,12 @@ std::vector<MapScore> score_maps(const nlohmann::json& source_config, std::uint6
   }
   std::vector<MapScore> out;
   std::vector<datasets::ImageRecord> records_of;
+  std::vector<Problems> problems_of;
   for (const auto& entry : images) {
     const MapScore& s = entry.second;  // a named reference: clang's lambdas cannot capture a structured binding
     out.push_back(s);
+    Problems& p = problems_of.emplace_back();
+    for (const auto& numbered : problems[entry.first]) p.push_back(numbered.second);
     const auto& listing = listings[{s.dataset, s.split}];
     const auto it = std::find_if(listing.begin(), listing.end(), [&](const auto& r) { return r.stem == s.image; });
     records_of.push_back(it != listing.end() ? *it : datasets::ImageRecord{s.dataset, s.split, s.image, {}, {}});
@@ -89,7 +97,7 @@ std::vector<MapScore> score_maps(const nlohmann::json& source_config, std::uint6
       const MapScore& s = out[i];
       const datasets::SceneMaps maps =
           source->load(records_of[i], s.grid_width, s.grid_height, case_seed(run_seed, s.dataset, s.split, s.image));
-      out[i] = score_one(maps, s);
+      out[i] = score_one(maps, s, problems_of[i]);
     } catch (const std::exception& e) {
       errors[i] = fmt::format("{}/{}/{}: {}", out[i].dataset, out[i].split, out[i].image, e.what());
     }
@@ -101,11 +109,18 @@ std::vector<MapScore> score_maps(const nlohmann::json& source_config, std::uint6
 }
 
 std::vector<MapScore> score_run_maps(const fs::path& run_dir, const std::optional<fs::path>& data_root) {
+  return score_run_maps(run_dir, nlohmann::json(), data_root);
+}
+
+std::vector<MapScore> score_run_maps(const fs::path& run_dir, const nlohmann::json& source_override,
+                                     const std::optional<fs::path>& data_root) {
   const RunDirectory dir(run_dir);
   const auto manifest = dir.read_manifest();
   if (!manifest) throw InputError(fmt::format("{}: no manifest.json, so its maps' source is unknown", run_dir.string()));
   const nlohmann::json experiment = manifest->value("experiment", nlohmann::json::object());
-  const nlohmann::json source = experiment.value("source", nlohmann::json{{"type", "simulated"}});
+  const nlohmann::json source = source_override.is_null()
+                                    ? experiment.value("source", nlohmann::json{{"type", "simulated"}})
+                                    : source_override;
   const std::uint64_t seed = experiment.value("seed", std::uint64_t{1});
   std::optional<fs::path> root = data_root;
   if (!root && experiment.contains("data_root") && experiment.at("data_root").is_string()) {
@@ -136,6 +151,22 @@ std::vector<DatasetMapScore> mean_by_dataset(const std::vector<MapScore>& scores
   return out;
 }
 
+nlohmann::json map_structure_json(const std::vector<MapScore>& scores) {
+  std::map<std::string, std::vector<analysis::MapStructure>> structures;
+  for (const MapScore& s : scores) structures[s.dataset + "/" + s.split].push_back(s.structure);
+  nlohmann::json out = nlohmann::json::object();
+  for (const DatasetMapScore& m : mean_by_dataset(scores)) {
+    nlohmann::json j = analysis::to_json(analysis::summarise(structures[m.dataset + "/" + m.split]));
+    j["recall"] = m.recall;
+    j["iou_traversable"] = m.iou_traversable;
+    j["mean_iou"] = m.mean_iou;
+    j["mean_probability_traversable"] = m.mean_probability_traversable;
+    j["mean_probability_blocked"] = m.mean_probability_blocked;
+    out[m.dataset + "/" + m.split] = std::move(j);
+  }
+  return out;
+}
+
 std::string map_scores_csv(const std::vector<MapScore>& scores) {
   std::string out = std::string(kHeader) + "\n";
   for (const MapScore& s : scores) {
@@ -162,7 +193,7 @@ std::vector<MapScore> read_map_scores_csv(const fs::path& file) {
     if (f.size() != 10) throw InputError(fmt::format("{}:{}: expected 10 fields, got {}", file.string(), n, f.size()));
     try {
       MapScore s{f[0], f[1], f[2], std::stoi(f[3]), std::stoi(f[4]), std::stod(f[5]),
-                 std::stod(f[6]), std::stod(f[7]), std::stod(f[8]), std::stod(f[9])};
+                 std::stod(f[6]), std::stod(f[7]), std::stod(f[8]), std::stod(f[9]), {}};
       out.push_back(std::move(s));
     } catch (const std::exception&) {
       throw InputError(fmt::format("{}:{}: a number field is not a number", file.string(), n));

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/image_file.hpp"
 #include "urabench/core/map_io.hpp"
 #include "urabench/core/npy.hpp"
 #include "urabench/segmentation/ensemble.hpp"
@@ -57,6 +58,13 @@ std::vector<fs::path> list_images(const fs::path& folder_or_file) {
 std::vector<std::string> run_prediction(const PredictionJob& job, const std::function<void(const ImagePrediction&)>& progress) {
   if (job.models.empty()) throw core::InputError("predict: at least one --model is needed");
   Ensemble ensemble = Ensemble::load(job.models, job.device);
+  // Every image is checked from its header before the first map is written, so a bad one in the
+  // middle of a folder leaves no half-written prediction folder behind.
+  for (const fs::path& image : job.images) {
+    const core::ImageHeader header = core::read_image_header(image);
+    require_predictable_size(static_cast<long long>(header.width), static_cast<long long>(header.height),
+                             image.string());
+  }
   std::vector<std::string> names, model_hashes;
   std::map<std::string, int> seen;
   for (std::size_t m = 0; m < ensemble.size(); ++m) {

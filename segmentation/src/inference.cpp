@@ -123,6 +123,7 @@ torch::Tensor traversable_probability(SegmentationNetwork& net, const torch::Ten
 
 core::ProbabilityGrid SegmentationModel::predict(const cv::Mat& rgb, const TilingOptions& tiling) const {
   require_rgb(rgb, "predict");
+  require_predictable_size(rgb.cols, rgb.rows, "predict");
   const ModelConfig& c = impl_->config;
   cv::Mat work = rgb;
   const int longer = std::max(rgb.cols, rgb.rows);

@@ -79,7 +79,10 @@ class ModelSource final : public datasets::ProbabilitySource {
         members.push_back(std::move(*hit));
         continue;
       }
-      if (rgb.empty()) rgb = load_rgb_image(*image.image);
+      if (rgb.empty()) {
+        rgb = load_rgb_image(*image.image);
+        require_predictable_size(rgb.cols, rgb.rows, image.image->string());
+      }
       // One network at a time: LibTorch parallelises inside each forward pass already.
       std::lock_guard lock(inference_mutex_);
       members.push_back(ensemble_.member(m).predict(rgb, tiling_));

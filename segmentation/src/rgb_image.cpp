@@ -34,6 +34,14 @@ void require_rgb(const cv::Mat& rgb, const std::string& what) {
   }
 }
 
+void require_predictable_size(long long width, long long height, const std::string& what) {
+  if (width < kMinImageSide || height < kMinImageSide) {
+    throw core::InputError(fmt::format("{}: a {}x{} image is too small for the networks (they need at least {} px on "
+                                       "each side: their total stride)",
+                                       what, width, height, kMinImageSide));
+  }
+}
+
 core::BinaryGrid valid_pixels(const cv::Mat& rgb) {
   require_rgb(rgb, "valid_pixels");
   core::BinaryGrid valid(rgb.cols, rgb.rows, 1);

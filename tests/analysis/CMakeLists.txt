@@ -1,5 +1,5 @@
 urabench_test(test_analysis
-  SOURCES metrics_test.cpp tables_test.cpp table_order_test.cpp
+  SOURCES metrics_test.cpp tables_test.cpp table_order_test.cpp map_structure_test.cpp
   DEPS urabench::analysis)
 
 # Figures and report: unit tests of the drawing code, plus one end-to-end run of the CLI.

@@ -154,13 +154,29 @@ TEST_F(Sweep, EachPointIsARunAndTheSummaryAgreesWithItsRecords) {
   const auto mark_scores = score_run_maps(mark, std::nullopt);
   ASSERT_EQ(mark_scores.size(), 2u);
   EXPECT_NEAR(mean_by_dataset(mark_scores).front().iou_traversable, rows.at({1, "astar"})->maps.iou_traversable, 1e-9);
+  // Another source's maps of the same run: point 1's source on point 2's images, problems and seed
+  // gives point 1's own scores; every image's one problem is in its map structure.
+  const nlohmann::json point1_source = {{"type", "simulated"}, {"iou", 0.6}, {"recall", 0.3}};
+  const auto as_point1 = score_run_maps(dir_ / "out" / "points" / "02", point1_source, std::nullopt);
+  const auto point1 = score_run_maps(dir_ / "out" / "points" / "01", std::nullopt);
+  ASSERT_EQ(as_point1.size(), point1.size());
+  for (std::size_t i = 0; i < point1.size(); ++i) {
+    EXPECT_DOUBLE_EQ(as_point1[i].iou_traversable, point1[i].iou_traversable) << i;
+    EXPECT_EQ(as_point1[i].structure.problems, 1u);
+    EXPECT_EQ(as_point1[i].structure.connected_at_05, point1[i].structure.connected_at_05);
+  }
+  EXPECT_NE(as_point1[0].iou_traversable, mark_scores[0].iou_traversable);
+  const nlohmann::json structure = map_structure_json(point1);
+  ASSERT_TRUE(structure.contains("synthetic/test")) << structure.dump();
+  EXPECT_EQ(structure.at("synthetic/test").at("problems").get<int>(), 2);
+  EXPECT_NEAR(structure.at("synthetic/test").at("recall").get<double>(), rows.at({0, "astar"})->maps.recall, 1e-12);
   Experiment missing = experiment("[sweep]\nmark = \"" + (dir_ / "nothing").string() + "\"\n[sweep.source]\niou = [0.6, 0.95]\n");
   o.out = dir_ / "missing";
   EXPECT_NE(message_of([&] { run_sweep(missing, o); }).find("no records.jsonl"), std::string::npos);
 }
 
 TEST(MapScores, CsvRoundTripsAndBadFilesAreNamed) {
-  const std::vector<MapScore> scores = {{"mrd", "test", "a", 600, 600, 0.5, 0.4, 0.7, 0.6, 0.1}};
+  const std::vector<MapScore> scores = {{"mrd", "test", "a", 600, 600, 0.5, 0.4, 0.7, 0.6, 0.1, {}}};
   const fs::path f = fs::temp_directory_path() / ("urabench_map_scores_" + std::to_string(::getpid()) + ".csv");
   std::ofstream(f) << map_scores_csv(scores);
   const auto back = read_map_scores_csv(f);

@@ -88,6 +88,12 @@ TEST_F(BadModelSource, ModelSourceWithoutAModelIsAnInputError) {
   const auto r = testing::run_urabench("run --quiet --config " + file.string() + " --out " + (dir_ / "o").string());
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("model"));
+  // With LibTorch the message names the missing file; either way nothing is written.
+  if (r.out.find("no segmentation module") == std::string::npos) {
+    EXPECT_THAT(r.out, HasSubstr("none.pt"));
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "records.jsonl")) << "a missing model must fail before any record is written";
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "manifest.json"));
 }
 
 }  // namespace

@@ -122,6 +122,21 @@ TEST_F(ModelFiles, BadImagesAreInputErrors) {
   EXPECT_EQ(cv::norm(load_rgb_image(dir_ / "ok.png"), rgb, cv::NORM_INF), 0.0);  // loads as RGB
 }
 
+TEST(SegmentationNetworks, ImagesSmallerThanTheTotalStrideAreInputErrors) {
+  const SegmentationModel m = SegmentationModel::create(small(Architecture::unet), 1, "cpu");
+  for (const auto& [w, h] : {std::pair{31, 64}, std::pair{64, 31}, std::pair{1, 1}}) {
+    const cv::Mat rgb = urabench::test::synthetic_scene(w, h, 2).rgb;
+    try {
+      (void)m.predict(rgb);
+      ADD_FAILURE() << w << "x" << h << " was predicted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("too small"), std::string::npos) << e.what();
+    }
+  }
+  const ProbabilityGrid p = m.predict(urabench::test::synthetic_scene(kMinImageSide, kMinImageSide, 2).rgb);
+  EXPECT_EQ(p.width(), kMinImageSide);
+}
+
 TEST(SegmentationConfig, BadConfigsAreInputErrors) {
   EXPECT_THROW(parse_architecture("segnet"), InputError);
   EXPECT_THROW(parse_encoder("resnet101"), InputError);

@@ -83,6 +83,17 @@ TEST(SegmentCommand, TrainPredictEvalWritesTableOne) {
   const CommandRun w = run("segment predict --device cpu --model " + (d / "unet" / "metrics.csv").string() +
                            " --images " + (d / "data" / "mrd" / "png" / "test").string() + " --out " + (d / "p3").string());
   EXPECT_EQ(w.status, 2) << w.out;
+  EXPECT_FALSE(fs::exists(d / "p3" / "unet")) << "a bad model file must fail before any map is written";
+  // A folder with one image too small for the networks: refused by name before any map is written.
+  fs::create_directories(d / "small");
+  fs::copy_file(d / "data" / "mrd" / "png" / "test" / "s0.png", d / "small" / "a.png");
+  cv::imwrite((d / "small" / "b.png").string(), cv::Mat(20, 48, CV_8UC3, cv::Scalar(9, 9, 9)));
+  const CommandRun s = run("segment predict --device cpu --model " + (d / "unet" / "model.pt").string() +
+                           " --images " + (d / "small").string() + " --out " + (d / "p4").string());
+  EXPECT_EQ(s.status, 2) << s.out;
+  EXPECT_NE(s.out.find("b.png"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("too small"), std::string::npos) << s.out;
+  EXPECT_FALSE(fs::exists(d / "p4" / "unet" / "a.npy")) << "nothing is written before the whole folder is checked";
   const CommandRun u = run("segment train --profile huge --out " + (d / "x").string() + data);
   EXPECT_EQ(u.status, 2) << u.out;
   fs::remove_all(d);

@@ -161,19 +161,41 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--figures", o->figures, "then write figures and report.md/html (as `urabench figures`; implies --save-paths)");
   cmd->callback([o, &exit_code] { run(*o, exit_code); });
 
-  auto maps_dir = std::make_shared<std::string>();
-  auto maps_data = std::make_shared<std::string>();
+  struct MapsOptions {
+    std::string dir, data, source, out;
+  };
+  auto mo = std::make_shared<MapsOptions>();
   CLI::App* maps = app.add_subcommand(
-      "maps", "Score the maps a finished run planned on against the ground truth (DIR/map_scores.csv, one row per image)");
-  maps->add_option("dir", *maps_dir, "run directory with manifest.json and records.jsonl")->required();
-  maps->add_option("--data", *maps_data, "data root (default: the run's, else $URABENCH_DATA, else ../shared/datasets)");
-  maps->callback([maps_dir, maps_data] {
-    const std::filesystem::path d = *maps_dir;
-    const RunDirectoryLock lock(d);
+      "maps", "Score the maps a finished run planned on against the ground truth (map_scores.csv, one row per image; "
+              "map_structure.json, connectivity, gaps and false positives pooled per dataset)");
+  maps->add_option("dir", mo->dir, "run directory with manifest.json and records.jsonl")->required();
+  maps->add_option("--data", mo->data, "data root (default: the run's, else $URABENCH_DATA, else ../shared/datasets)");
+  maps->add_option("--source", mo->source,
+                   "score another source's maps of the run's images and problems instead, as a JSON [source] table, "
+                   "e.g. '{\"type\": \"simulated\", \"recall\": 0.7}' (needs --out)");
+  maps->add_option("--out", mo->out, "folder for the two files (default: the run directory)");
+  maps->callback([mo] {
+    const std::filesystem::path d = mo->dir;
+    nlohmann::json source;
+    if (!mo->source.empty()) {
+      try {
+        source = nlohmann::json::parse(mo->source);
+      } catch (const nlohmann::json::parse_error& e) {
+        throw core::InputError(fmt::format("--source: not JSON: {}", e.what()));
+      }
+      if (!source.is_object()) throw core::InputError("--source: expected a JSON object, e.g. {\"type\": \"simulated\"}");
+      if (mo->out.empty()) throw core::InputError("--source needs --out: the run's own map scores are not replaced by another source's");
+    }
+    const std::filesystem::path out = mo->out.empty() ? d : std::filesystem::path(mo->out);
+    std::optional<RunDirectoryLock> lock;
+    if (mo->out.empty()) lock.emplace(d);  // the run directory's own files
     std::optional<std::filesystem::path> root;
-    if (!maps_data->empty()) root = *maps_data;
-    const std::vector<MapScore> scores = score_run_maps(d, root);
-    core::write_file_atomic(d / "map_scores.csv", map_scores_csv(scores));
+    if (!mo->data.empty()) root = mo->data;
+    const std::vector<MapScore> scores = score_run_maps(d, source, root);
+    std::filesystem::create_directories(out);
+    core::write_file_atomic(out / "map_scores.csv", map_scores_csv(scores));
+    const nlohmann::json structure = map_structure_json(scores);
+    core::write_file_atomic(out / "map_structure.json", structure.dump(2) + "\n");
     std::cout << "| dataset | split | images | recall | IoU (trav.) | mean IoU | mean M on traversable | mean M elsewhere |\n"
                  "|---|---|---|---|---|---|---|---|\n";
     for (const DatasetMapScore& m : mean_by_dataset(scores)) {
@@ -181,7 +203,20 @@ void add_run_command(CLI::App& app, int& exit_code) {
                                m.images, m.recall, m.iou_traversable, m.mean_iou, m.mean_probability_traversable,
                                m.mean_probability_blocked);
     }
-    fmt::print(stderr, "maps: {} image(s) scored -> {}\n", scores.size(), (d / "map_scores.csv").string());
+    std::cout << "\n| dataset/split | problems | connected at 0.5 | at 0.3 | gaps per 1000 centre-line cells | gap "
+                 "median / mean / p90 | false-positive blobs per 100k | blob median / mean / p90 |\n"
+                 "|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [name, j] : structure.items()) {
+      std::cout << fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.2f} | {:.0f} / {:.1f} / {:.0f} | {:.1f} | {:.0f} / {:.1f} / {:.0f} |\n",
+                               name, j.at("problems").get<std::size_t>(), j.at("connected_at_05").get<double>(),
+                               j.at("connected_at_03").get<double>(), j.at("gaps_per_1000_cells").get<double>(),
+                               j.at("gap_median").get<double>(), j.at("gap_mean").get<double>(),
+                               j.at("gap_p90").get<double>(), j.at("false_positives_per_100k").get<double>(),
+                               j.at("false_positive_median").get<double>(), j.at("false_positive_mean").get<double>(),
+                               j.at("false_positive_p90").get<double>());
+    }
+    fmt::print(stderr, "maps: {} image(s) scored -> {}, {}\n", scores.size(), (out / "map_scores.csv").string(),
+               (out / "map_structure.json").string());
   });
 
   auto dir = std::make_shared<std::string>();

@@ -22,6 +22,10 @@ namespace urabench::datasets {
 
 struct PerceptionErrorModel {
   double recall = 0.55;         // target recall of the traversable class at M >= 0.5
+  // Standard deviation of each image's own recall target around `recall` (seeded per image,
+  // clamped to [0.02, 1]): a network does well on some tiles and badly on others, and a map's
+  // connectivity follows its own recall, not the mean (issue 21's calibration).
+  double recall_spread = 0.0;
   double iou = 0.65;            // target mean IoU (traversable, background) at M >= 0.5
   double thin_fraction = 0.0;   // share of the missed cells taken from road edges rather than discs
   double miss_radius = 10.0;    // mean radius (cells) of a missed disc

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "urabench/analysis/map_structure.hpp"
 #include "urabench/analysis/record.hpp"
 
 namespace urabench::harness {
@@ -21,6 +22,9 @@ struct MapScore {
   double iou_traversable = 0;  // at M >= 0.5: what Table I's "IoU (trav.)" reports
   double mean_iou = 0;         // of the traversable and background classes
   double mean_probability_traversable = 0, mean_probability_blocked = 0;  // mean M on and off the ground truth
+  // Connectivity of the image's problems (those of the records), gaps and false-positive blobs;
+  // not part of map_scores.csv (map_structure.json pools them per dataset).
+  analysis::MapStructure structure;
 };
 
 // Scores every image that a record of `records` planned on (records with an error are skipped),
@@ -34,6 +38,10 @@ std::vector<MapScore> score_maps(const nlohmann::json& source, std::uint64_t run
 // The same for a finished run directory, from its manifest.json (source and seed) and records.jsonl.
 std::vector<MapScore> score_run_maps(const std::filesystem::path& run_dir,
                                      const std::optional<std::filesystem::path>& data_root);
+// As score_run_maps, with the maps of `source` (another [source] table) on the run's images,
+// problems and seed: what that source would have given the same cases.
+std::vector<MapScore> score_run_maps(const std::filesystem::path& run_dir, const nlohmann::json& source,
+                                     const std::optional<std::filesystem::path>& data_root);
 
 // Per dataset: the mean of each score over its images.
 struct DatasetMapScore {
@@ -42,6 +50,10 @@ struct DatasetMapScore {
   double recall = 0, iou_traversable = 0, mean_iou = 0, mean_probability_traversable = 0, mean_probability_blocked = 0;
 };
 std::vector<DatasetMapScore> mean_by_dataset(const std::vector<MapScore>& scores);
+
+// Per dataset and split: the pooled map structure, as {"<dataset>/<split>": {mean scores...,
+// structure summary...}} (map_structure.json).
+nlohmann::json map_structure_json(const std::vector<MapScore>& scores);
 
 std::string map_scores_csv(const std::vector<MapScore>& scores);
 // Reads what map_scores_csv wrote; throws core::InputError naming the file and line.
