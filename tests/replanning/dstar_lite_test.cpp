@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "replan_support.hpp"
+#include "urabench/replanning/dstar_lite.hpp"
+#include "urabench/replanning/simulate.hpp"
 
 namespace urabench::replanning {
 namespace {
@@ -124,6 +126,62 @@ TEST(DStarLiteCore, RhsAfterARiseTakesTheBestSuccessorNotInfinity) {
   EXPECT_EQ(f.core.check_invariants(), "");
   EXPECT_NEAR(f.core.rhs(static_cast<std::uint32_t>(5 * 15 + 11)), 2.0 * core::kSqrt2, 1e-9);
   EXPECT_NEAR(f.core.start_cost(), f.oracle(), 1e-9);
+}
+
+// `tie_breaking = "authors"` includes the authors' exact stop test (search while TopKey <
+// CalculateKey(s_start), no allowance for rounding) and their k1 sum (min(g, rhs) + k_m) + h. On
+// an all-free belief the octile heuristic is exact, so keys that are equal in exact arithmetic are
+// common, and rounding can put an underconsistent cell on the robot's path one ulp above the
+// start's key: the search stops, the cell keeps a stale, too low g, the robot moves onto it, the
+// sensor sees nothing new (no search), and the stale g sends it back: a 2-cycle for ever. This
+// pins that property of the rule (DLITE.py computes the same doubles; docs/deviations.md, "D* Lite
+// with the authors' tie rule") and that the default rule (tolerant stop test) reaches the goal.
+// World: 8 x 8, wall x = 3, y = 2..5; start (0, 4), goal (7, 3); sensor radius 3, 64 rays.
+TEST(DStarLite, AuthorsStopTestLeavesAStaleCellAndTheRobotOscillates) {
+  core::ProbabilityGrid prediction(8, 8, 1.0f);
+  core::BinaryGrid truth(8, 8, 1);
+  for (int y = 2; y <= 5; ++y) truth[{3, y}] = 0;
+  const Cell start{0, 4}, goal{7, 3}, a{1, 4}, b{2, 3};
+  const ReplanningProblem problem{&prediction, &truth, start, goal};
+  SimulationOptions options;
+  options.sensor_radius = 3;
+  options.sensor_rays = 64;
+  options.max_steps = 41;
+
+  DStarLite paper;  // the defaults: the paper's reading
+  const auto ours = simulate(problem, paper, options);
+  EXPECT_TRUE(ours.reached_goal) << ours.failure;
+  EXPECT_EQ(ours.steps, 7u);
+
+  DStarLiteParams params;
+  params.authors_ties = true;
+  DStarLite authors(params);
+  const auto theirs = simulate(problem, authors, options);
+  EXPECT_FALSE(theirs.reached_goal);
+  EXPECT_NE(theirs.failure.find("step limit"), std::string::npos) << theirs.failure;
+  ASSERT_EQ(theirs.path.size(), 42u);
+  EXPECT_EQ(theirs.replans, 1u);  // the only search after the first: at (1, 4), the wall seen
+  for (std::size_t i = 1; i < theirs.path.size(); ++i) EXPECT_EQ(theirs.path[i], i % 2 == 1 ? a : b) << i;
+
+  // The state it is stuck in (robot at a = (1, 4) after 41 moves): b is underconsistent with g
+  // 3 + 2 sqrt 2 (through the wall) and rhs 3 + 4 sqrt 2, and in exact arithmetic its k1,
+  // g(b) + k_m + h(b, a), equals the start's, g(a) + k_m, while its k2 = g(b) is smaller: D* Lite
+  // must expand it. In doubles their sum puts it one ulp above the start's key; ours ties it.
+  const auto& core = authors.core();
+  const auto ia = static_cast<std::uint32_t>(truth.index(a)), ib = static_cast<std::uint32_t>(truth.index(b));
+  EXPECT_EQ(core.start(), a);
+  EXPECT_EQ(core.g(ia), core.rhs(ia));
+  EXPECT_NEAR(core.g(ib), 3.0 + 2.0 * core::kSqrt2, 1e-12);
+  EXPECT_NEAR(core.rhs(ib), 3.0 + 4.0 * core::kSqrt2, 1e-12);
+  EXPECT_EQ(core.km(), 1.0);
+  const double start_k1 = (core.g(ia) + core.km()) + 0.0;
+  const double their_k1 = (core.g(ib) + core.km()) + core::kSqrt2;
+  const double our_k1 = (core.g(ib) + core::kSqrt2) + core.km();
+  EXPECT_GT(their_k1, start_k1);
+  EXPECT_EQ(our_k1, start_k1);
+  EXPECT_LT(core.g(ib), core.g(ia));  // k2: b before the start once k1 ties
+  // The stale g is what the moves follow: from a, b looks cheapest (sqrt 2 + g(b) = g(a)).
+  EXPECT_EQ(core.next_step(), std::optional<Cell>(b));
 }
 
 }  // namespace
