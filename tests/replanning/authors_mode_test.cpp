@@ -83,10 +83,10 @@ SimulationOptions authors_sensor(int rays) {
 
 // Closest match reached: the same trajectory for the first 258 cells; then, at (395, 272), the
 // authors' robot steps down and oscillates for a few moves where ours steps left, and the run ends
-// 6 moves (1.2 %) longer. What is left is the queue's order among equal keys (theirs ties by
-// (x, y), ours by y * width + x), which with their rhs-to-infinity defect decides which stale g
-// values the robot follows; docs/deviations.md. So: the shared prefix, and moves and length
-// within 1.5 %, where the paper's reading is 45 % off.
+// 6 moves (1.2 %) longer. Not the queue's order among equal keys (theirs ties by (x, y), ours by
+// y * width + x): with queue_order = "xy" the trajectory is the same cell for cell (checked
+// below); what is left is not known (docs/deviations.md). So: the shared prefix, and moves and
+// length within 1.5 %, where the paper's reading is 45 % off.
 TEST(AuthorsMode, DStarLiteMatchesTheAuthorsTraverse) {
   URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
   const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "DLITE");
@@ -105,6 +105,13 @@ TEST(AuthorsMode, DStarLiteMatchesTheAuthorsTraverse) {
   EXPECT_NEAR(t.length, length, 0.015 * length);
   // Their replans: moves at which the sensor revealed an obstacle, as urabench counts them.
   EXPECT_NEAR(static_cast<double>(t.result.replans), ref->at("replans").get<double>(), 0.015 * ref->at("replans").get<double>());
+
+  // Their heap's (x, y) order of equal keys changes nothing here.
+  nlohmann::json xy = kDStarLiteAuthors;
+  xy["queue_order"] = "xy";
+  const Traverse t_xy = run(p, "dstarlite", xy, *ref_path, authors_sensor(300));
+  EXPECT_EQ(t_xy.result.path, t.result.path);
+  EXPECT_EQ(t_xy.result.expanded, t.result.expanded);
 }
 
 // The paper's reading stays far from it: the check above can fail.
@@ -122,6 +129,10 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   EXPECT_THROW(make_replanner("dstarlite", {{"diagonal_cost", 0.5}}), core::InputError);
   EXPECT_THROW(make_replanner("dstarlite", {{"rhs_after_obstacle", "zero"}}), core::InputError);
   EXPECT_THROW(make_replanner("dstarlite", {{"tie_breaking", "random"}}), core::InputError);
+  EXPECT_THROW(make_replanner("dstarlite", {{"queue_order", "yx"}}), core::InputError);
+  EXPECT_THROW(make_replanner("urdstar", {{"queue_order", "yx"}}), core::InputError);
+  EXPECT_EQ(make_replanner("dstarlite", {{"queue_order", "xy"}})->parameters().at("queue_order"), "xy");
+  EXPECT_EQ(make_replanner("urdstar", {{"queue_order", "xy"}})->parameters().at("queue_order"), "xy");
   const auto params = make_replanner("dstarlite", kDStarLiteAuthors)->parameters();
   EXPECT_EQ(params.at("diagonal_cost").get<double>(), 2.0);
   EXPECT_EQ(params.at("rhs_after_obstacle"), "infinity");
@@ -129,6 +140,7 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   const auto defaults = make_replanner("dstarlite")->parameters();
   EXPECT_EQ(defaults.at("diagonal_cost").get<double>(), std::sqrt(2.0));
   EXPECT_EQ(defaults.at("rhs_after_obstacle"), "best_successor");
+  EXPECT_EQ(defaults.at("queue_order"), "cell_index");
 }
 
 // The authors' RRA* (RRA.py): diagonal moves cost 1 (linkCostGrabber), repairs only when the next

@@ -116,6 +116,35 @@ TEST(DStarLiteCore, WallAddedThenRemovedIsRepairedBothWays) {
   EXPECT_NEAR(f.core.start_cost(), core::octile_distance({3, 6}, f.goal), 1e-9);
 }
 
+// The authors' heap order of equal keys, (x, y): the queue numbers cells x * height + y (on a
+// grid that is not square, so that a transposition error shows); the searches stay correct and
+// consistent. (What the order changes is measured against the authors' run, authors_mode_test.cpp.)
+TEST(DStarLiteCore, XyQueueOrderKeepsTheInvariants) {
+  for (const bool xy : {false, true}) {
+    core::ProbabilityGrid prediction(15, 11, 1.0f);
+    BeliefMap belief{prediction, {BeliefKind::free, 0.5f}};
+    EdgeCosts costs;
+    costs.build(belief, CostModel{});
+    DStarLiteCore core;
+    core.set_authors_queue_order(xy);
+    const Cell start{1, 5}, goal{13, 5};
+    core.initialise(belief.width(), belief.height(), start, goal, &costs, ReplanHeuristic{.goal = goal});
+    core.compute_shortest_path();
+    EXPECT_EQ(core.check_invariants(), "") << xy;
+    core.move_start({2, 6});
+    core.begin_cost_changes();
+    for (int y = 0; y < 10; ++y) {
+      const auto i = static_cast<std::uint32_t>(belief.probability_grid().index({7, y}));
+      ASSERT_TRUE(belief.reveal(i, false));
+      const auto [s, d] = costs.refresh(belief, i);
+      core.cost_changed(i, s, d);
+    }
+    core.compute_shortest_path();
+    EXPECT_EQ(core.check_invariants(), "") << xy;
+    EXPECT_NEAR(core.start_cost(), testing_support::belief_distance(belief, OracleCost::length, core.start(), goal), 1e-9) << xy;
+  }
+}
+
 TEST(DStarLiteCore, RhsAfterARiseTakesTheBestSuccessorNotInfinity) {
   // The authors' code set rhs to infinity when the edge it used got dearer; then a cell next to a
   // new obstacle looks unreachable although its other neighbours still lead to the goal.

@@ -13,7 +13,8 @@ nlohmann::json DStarLiteParams::to_json() const {
           {"check_invariants", check_invariants},
           {"diagonal_cost", diagonal_cost},
           {"rhs_after_obstacle", rhs_infinite_after_obstacle ? "infinity" : "best_successor"},
-          {"tie_breaking", authors_ties ? "authors" : "urabench"}};
+          {"tie_breaking", authors_ties ? "authors" : "urabench"},
+          {"queue_order", xy_queue_order ? "xy" : "cell_index"}};
 }
 
 DStarLiteParams DStarLiteParams::with(const nlohmann::json& overrides, const std::string& planner) const {
@@ -24,13 +25,16 @@ DStarLiteParams DStarLiteParams::with(const nlohmann::json& overrides, const std
       .read("check_invariants", p.check_invariants);
   std::string rhs_rule = p.rhs_infinite_after_obstacle ? "infinity" : "best_successor";
   std::string ties = p.authors_ties ? "authors" : "urabench";
+  std::string queue_order = p.xy_queue_order ? "xy" : "cell_index";
   // A diagonal's cost: sqrt(2) is its length; the authors' D* Lite used 2 and their RRA* 1.
   reader.read("diagonal_cost", p.diagonal_cost, core::closed(1.0, 2.0))
       .read("rhs_after_obstacle", rhs_rule)
-      .read("tie_breaking", ties);
+      .read("tie_breaking", ties)
+      .read("queue_order", queue_order);
   reader.finish();
   p.rhs_infinite_after_obstacle = detail::finish_choice(planner, "rhs_after_obstacle", rhs_rule, "best_successor", "infinity");
   p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "urabench", "authors");
+  p.xy_queue_order = detail::finish_choice(planner, "queue_order", queue_order, "cell_index", "xy");
   detail::finish_belief(planner, belief_name, p.belief);
   p.heuristic = detail::finish_heuristic(planner, heuristic_name);
   return p;
@@ -45,6 +49,7 @@ void DStarLite::initialise(const BeliefMap& belief, core::Cell start, core::Cell
   core_.set_rhs_infinite_after_increase(params_.rhs_infinite_after_obstacle);
   core_.set_authors_move_order(params_.authors_ties);
   core_.set_authors_keys(params_.authors_ties);
+  core_.set_authors_queue_order(params_.xy_queue_order);
   expanded_before_ = core_.expanded();
   core_.initialise(belief.width(), belief.height(), start, goal, &costs_, ReplanHeuristic{.kind = params_.heuristic, .goal = goal});
   search();

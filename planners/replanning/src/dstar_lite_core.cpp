@@ -37,7 +37,7 @@ void DStarLiteCore::initialise(int width, int height, Cell start, Cell goal, con
   incons_.clear();
   merge_pending_ = false;
   rhs_[goal_i_] = 0.0;
-  open_.push(goal_i_, key(goal_i_));
+  open_.push(qid(goal_i_), key(goal_i_));
 }
 
 DStarLiteCore::TreeWorkspace DStarLiteCore::lend_tree_workspace() {
@@ -62,7 +62,7 @@ void DStarLiteCore::seed_from_tree(bool as_built) {
   }
   for (std::uint32_t i = 0; i < g_.size(); ++i) {
     rhs_[i] = i == goal_i_ ? 0.0 : best_successor(i);
-    if (g_[i] != rhs_[i]) open_.push(i, key(i));
+    if (g_[i] != rhs_[i]) open_.push(qid(i), key(i));
   }
 }
 
@@ -78,19 +78,19 @@ void DStarLiteCore::for_each_neighbour(std::uint32_t s, F&& f) const {
 
 DStarKey DStarLiteCore::key(std::uint32_t s) const {
   const double m = std::min(g_[s], rhs_[s]);
-  if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), s);
+  if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), qid(s));
   const Cell c{static_cast<int>(s % static_cast<std::uint32_t>(width_)), static_cast<int>(s / static_cast<std::uint32_t>(width_))};
   const double h = h_.evaluate(h_from(), c, start_goal_distance_);
-  return DStarKey::of(authors_keys_ ? (m + km_) + h : (m + h) + km_, static_cast<float>(m), s);
+  return DStarKey::of(authors_keys_ ? (m + km_) + h : (m + h) + km_, static_cast<float>(m), qid(s));
 }
 
 DStarKey DStarLiteCore::start_key() const {
   const std::uint32_t s = index(start_);
   const double m = std::min(g_[s], rhs_[s]);
-  if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), s);
+  if (m == kInfinity) return DStarKey::of(kInfinity, std::numeric_limits<float>::infinity(), qid(s));
   // The same sum as key(s) with h = 0 (in either order), or h(origin, start).
   const double h = fixed_origin_ ? h_.evaluate(origin_, start_, start_goal_distance_) : 0.0;
-  return DStarKey::of(authors_keys_ ? (m + km_) + h : (m + h) + km_, static_cast<float>(m), s);
+  return DStarKey::of(authors_keys_ ? (m + km_) + h : (m + h) + km_, static_cast<float>(m), qid(s));
 }
 
 double DStarLiteCore::best_successor(std::uint32_t s) const {
@@ -101,17 +101,17 @@ double DStarLiteCore::best_successor(std::uint32_t s) const {
 
 void DStarLiteCore::update_vertex(std::uint32_t s) {
   if (g_[s] == rhs_[s]) {
-    open_.remove(s);
+    open_.remove(qid(s));
   } else if (bounded_ && g_[s] > rhs_[s] && closed(s) && s != index(start_)) {
     // AD*: a closed state that became overconsistent waits for the next search. The robot's own
     // state is exempt, or the search could not end with it consistent.
-    open_.remove(s);
+    open_.remove(qid(s));
     if (!in_incons(s)) {
       marks_[s] |= kInIncons;
       incons_.push_back(s);
     }
   } else {
-    open_.push_or_update(s, key(s));
+    open_.push_or_update(qid(s), key(s));
   }
 }
 
@@ -120,7 +120,7 @@ void DStarLiteCore::merge_incons() {
   merge_pending_ = false;
   for (const std::uint32_t s : incons_) {
     marks_[s] &= kStampMask;
-    if (g_[s] != rhs_[s] && !open_.contains(s)) open_.push(s, key(s));
+    if (g_[s] != rhs_[s] && !open_.contains(qid(s))) open_.push(qid(s), key(s));
   }
   incons_.clear();
 }
@@ -173,11 +173,11 @@ void DStarLiteCore::expand_until_start_consistent() {
     return before_start(open_.top_key(), start_key());
   };
   while (!open_.empty() && (go_on() || rhs_[start_i] > g_[start_i])) {
-    const std::uint32_t u = open_.top_id();
+    const std::uint32_t u = cell_of(open_.top_id());
     const DStarKey k_old = open_.top_key();
     const DStarKey k_new = key(u);
     if (k_old < k_new) {
-      open_.push_or_update(u, k_new);
+      open_.push_or_update(qid(u), k_new);
       continue;
     }
     ++expanded_;
@@ -246,7 +246,7 @@ void DStarLiteCore::set_heuristic(const ReplanHeuristic& heuristic) {
   h_ = heuristic;
   start_goal_distance_ = h_.goal_distance(h_from());
   merge_pending_ = true;
-  if (!keys_stay_lower_bounds) open_.rebuild([&](std::uint32_t s) { return key(s); });
+  if (!keys_stay_lower_bounds) open_.rebuild([&](std::uint32_t q) { return key(cell_of(q)); });
 }
 
 double DStarLiteCore::start_cost() const {
@@ -304,7 +304,7 @@ std::string DStarLiteCore::check_invariants(bool check_keys) const {
     if (rhs_[i] != expected) {
       return fmt::format("cell {}: rhs {} but min over successors of c + g is {}", i, rhs_[i], expected);
     }
-    const bool queued = heap_pos_[i] >= 0;
+    const bool queued = heap_pos_[qid(i)] >= 0;
     // A consistent cell may keep a stale INCONS flag; merge_incons skips it.
     const bool waiting = !queued && in_incons(i) && g_[i] != rhs_[i];
     if ((queued || waiting) != (g_[i] != rhs_[i])) {
@@ -317,8 +317,8 @@ std::string DStarLiteCore::check_invariants(bool check_keys) const {
     const auto below = [](double now, double stored) { return now < stored - 1e-9 * (1.0 + std::abs(stored)); };
     const auto close = [&](double now, double stored) { return !below(now, stored) && !below(stored, now); };
     if (queued && check_keys &&
-        (below(key(i).f_value(), open_.key_of(i).f_value()) || (close(key(i).f_value(), open_.key_of(i).f_value()) && below(key(i).h_value(), open_.key_of(i).h_value())))) {
-      const DStarKey k = open_.key_of(i), now = key(i);
+        (below(key(i).f_value(), open_.key_of(qid(i)).f_value()) || (close(key(i).f_value(), open_.key_of(qid(i)).f_value()) && below(key(i).h_value(), open_.key_of(qid(i)).h_value())))) {
+      const DStarKey k = open_.key_of(qid(i)), now = key(i);
       return fmt::format("cell {}: queued key ({}, {}) above its current key ({}, {})", i, k.f_value(), k.h_value(), now.f_value(), now.h_value());
     }
   }

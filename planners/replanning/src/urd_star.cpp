@@ -27,6 +27,7 @@ nlohmann::json UrdStarParams::to_json() const {
           {"heuristic_origin", heuristic_from_start ? "start" : "robot"},
           {"rhs_after_obstacle", rhs_infinite_after_obstacle ? "infinity" : "best_successor"},
           {"tie_breaking", authors_ties ? "authors" : "urabench"},
+          {"queue_order", xy_queue_order ? "xy" : "cell_index"},
           {"tree_seed", tree_as_built ? "as_built" : "repaired"},
           {"reset_rule", authors_reset_rule ? "authors" : "urabench"},
           {"tree_passes", tree.epsilon_in_priority ? "ara" : "authors"},
@@ -60,9 +61,10 @@ UrdStarParams UrdStarParams::with(const nlohmann::json& overrides, const std::st
   std::string origin = p.heuristic_from_start ? "start" : "robot";
   std::string rhs_rule = p.rhs_infinite_after_obstacle ? "infinity" : "best_successor";
   std::string ties = p.authors_ties ? "authors" : "urabench";
+  std::string queue_order = p.xy_queue_order ? "xy" : "cell_index";
   std::string seed = p.tree_as_built ? "as_built" : "repaired";
   std::string repair_costs = p.repair_step_costs ? "steps" : "belief";
-  reader.read("heuristic_origin", origin).read("rhs_after_obstacle", rhs_rule).read("tie_breaking", ties);
+  reader.read("heuristic_origin", origin).read("rhs_after_obstacle", rhs_rule).read("tie_breaking", ties).read("queue_order", queue_order);
   std::string passes = p.tree.epsilon_in_priority ? "ara" : "authors";
   std::string tree_cells = p.tree.expanded_only ? "expanded" : "reached";
   std::string tree_step = p.tree.charge_reached_cell ? "reached_cell" : "entered_cell";
@@ -83,6 +85,7 @@ UrdStarParams UrdStarParams::with(const nlohmann::json& overrides, const std::st
   }
   p.rhs_infinite_after_obstacle = detail::finish_choice(planner, "rhs_after_obstacle", rhs_rule, "best_successor", "infinity");
   p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "urabench", "authors");
+  p.xy_queue_order = detail::finish_choice(planner, "queue_order", queue_order, "cell_index", "xy");
   p.heuristic_from_start = detail::finish_choice(planner, "heuristic_origin", origin, "robot", "start");
   detail::finish_belief(planner, belief_name, p.belief);
   p.heuristic = detail::finish_heuristic(planner, heuristic_name);
@@ -126,6 +129,7 @@ void UrdStar::build_tree(core::Cell from, double km) {
   core_.set_rhs_infinite_after_increase(params_.rhs_infinite_after_obstacle);
   core_.set_authors_move_order(params_.authors_ties);
   core_.set_authors_keys(params_.authors_ties);
+  core_.set_authors_queue_order(params_.xy_queue_order);
   core_.initialise(belief_->width(), belief_->height(), from, goal_, params_.repair_step_costs ? &step_costs_ : &costs_,
                    heuristic());
   core_.set_bounded_reexpansion(params_.bounded_reexpansion);

@@ -23,10 +23,15 @@ struct DStarLiteParams {
   // tie_breaking: "urabench" or "authors" (ties between equally cheap robot moves in their
   // neighbour order, DStarLiteCore::set_authors_move_order).
   bool authors_ties = false;
+  // queue_order: "cell_index" (equal keys leave the queue by cell index y * width + x) or "xy"
+  // (the authors' heapq of ((k1, k2), (x, y)): the smaller x, then y;
+  // DStarLiteCore::set_authors_queue_order). Not part of tie_breaking = "authors" (measured in
+  // docs/deviations.md).
+  bool xy_queue_order = false;
 
   nlohmann::json to_json() const;
   // Keys: belief, belief_threshold, heuristic, check_invariants, diagonal_cost, rhs_after_obstacle,
-  // tie_breaking.
+  // tie_breaking, queue_order.
   DStarLiteParams with(const nlohmann::json& overrides, const std::string& planner) const;
 };
 

@@ -84,6 +84,10 @@ class DStarLiteCore {
   // keys then tie as they do in their run more often; not the exact heap order (theirs breaks
   // ties by (x, y), ours by the cell index y * width + x).
   void set_authors_keys(bool on) noexcept { authors_keys_ = on; }
+  // The authors' heap order of equal keys (DLITE.py, URD.py: heapq of ((k1, k2), (x, y))): the
+  // smaller x, then the smaller y, where urabench's queue breaks ties by the cell index
+  // y * width + x. The queue then numbers cells x * height + y. Set before initialise.
+  void set_authors_queue_order(bool on) noexcept { authors_queue_ = on; }
   // The authors' URD* (URD.py CalculateHeuristic, ComputeKey, the kM update): the heuristic is
   // measured from the start cell given to initialise (their original start, or the robot's cell
   // at the last tree reset), not from the robot; the start's own key then carries h(origin,
@@ -147,6 +151,17 @@ class DStarLiteCore {
   void next_closed();  // a new, empty CLOSED (none between searches)
   void expand_until_start_consistent();
   std::uint32_t index(core::Cell c) const { return static_cast<std::uint32_t>(c.y * width_ + c.x); }
+  // The queue's id of cell index s, and back: s itself, or x * height + y with the authors' order.
+  std::uint32_t qid(std::uint32_t s) const noexcept {
+    if (!authors_queue_) return s;
+    const auto w = static_cast<std::uint32_t>(width_);
+    return (s % w) * static_cast<std::uint32_t>(height_) + s / w;
+  }
+  std::uint32_t cell_of(std::uint32_t q) const noexcept {
+    if (!authors_queue_) return q;
+    const auto h = static_cast<std::uint32_t>(height_);
+    return (q % h) * static_cast<std::uint32_t>(width_) + q / h;
+  }
 
   int width_ = 0, height_ = 0;
   core::Cell start_{}, goal_{}, last_{};
@@ -165,6 +180,7 @@ class DStarLiteCore {
   bool rhs_infinite_after_increase_ = false;
   bool authors_move_order_ = false;
   bool authors_keys_ = false;
+  bool authors_queue_ = false;
   bool merge_pending_ = false;  // INCONS joins OPEN at the next search
   // One byte a cell: CLOSED of the current search as a 7-bit stamp (no clearing between searches,
   // a sweep every 127), and the INCONS membership flag of the list incons_.

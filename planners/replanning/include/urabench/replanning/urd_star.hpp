@@ -48,6 +48,7 @@ struct UrdStarParams {
   // D* Lite's rhs-to-infinity repair and their key arithmetic and move order.
   bool rhs_infinite_after_obstacle = false;  // rhs_after_obstacle: "best_successor" or "infinity"
   bool authors_ties = false;                 // tie_breaking: "urabench" or "authors"
+  bool xy_queue_order = false;               // queue_order: "cell_index" or "xy"
   // tree_seed: "repaired" (the paper's Algorithm 3 line 5: D* Lite's first search starts from
   // the URA* tree's g and makes it consistent) or "as_built" (URD.py: rhs = g, nothing queued;
   // DStarLiteCore::seed_from_tree).
