@@ -18,30 +18,6 @@ struct ThresholdCost {
 
 }  // namespace
 
-nlohmann::json AStarParams::to_json() const {
-  return {{"threshold", threshold},
-          {"heuristic", search::to_string(heuristic)},
-          {"weight", weight},
-          {"corner_cutting", corner_cutting}};
-}
-
-AStarParams AStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
-  AStarParams p = *this;
-  std::string heuristic_name = search::to_string(p.heuristic);
-  ParamReader reader(overrides, planner);
-  reader.read("threshold", p.threshold, core::closed(0.0f, 1.0f))
-      .read("heuristic", heuristic_name)
-      .read("weight", p.weight, core::closed(1.0, 1e9))
-      .read("corner_cutting", p.corner_cutting);
-  reader.finish();
-  try {
-    p.heuristic = search::parse_heuristic(heuristic_name);
-  } catch (const core::InputError& e) {
-    throw core::InputError(planner + ": " + e.what());
-  }
-  return p;
-}
-
 AStar::AStar(std::string name, AStarParams params) : name_(std::move(name)), params_(params) {}
 
 PlanResult AStar::plan(const PlanningProblem& problem) {

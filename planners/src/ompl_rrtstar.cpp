@@ -124,27 +124,6 @@ std::vector<Cell> rasterise(const std::vector<Cell>& vertices) {
 
 }  // namespace
 
-nlohmann::json OmplRrtStarParams::to_json() const {
-  return {{"threshold", threshold},
-          {"range", range},
-          {"iterations", iterations},
-          {"goal_bias", goal_bias},
-          {"rewire_factor", rewire_factor}};
-}
-
-OmplRrtStarParams OmplRrtStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
-  OmplRrtStarParams p = *this;
-  ParamReader reader(overrides, planner);
-  // iterations: the sampling loop's trip count, bounded up front as for rrtstar.
-  reader.read("threshold", p.threshold, core::closed(0.0f, 1.0f))
-      .read("range", p.range, core::above(0.0, 1e6))
-      .read("iterations", p.iterations, core::closed<std::uint32_t>(0, 100'000'000))
-      .read("goal_bias", p.goal_bias, core::closed(0.0, 1.0))
-      .read("rewire_factor", p.rewire_factor, core::closed(1.0, 1e6));
-  reader.finish();
-  return p;
-}
-
 OmplRrtStar::OmplRrtStar(std::string name, OmplRrtStarParams params) : name_(std::move(name)), params_(params) {}
 
 PlanResult OmplRrtStar::plan(const PlanningProblem& problem) {

@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <functional>
+#include <mutex>
 
 #include "urabench/core/error.hpp"
 #include "urabench/planners/astar.hpp"
+#include "urabench/planners/catalogue.hpp"
+#include "urabench/planners/ompl_rrtstar.hpp"
 #include "urabench/planners/rrtstar.hpp"
 #include "urabench/planners/urastar.hpp"
 #ifdef URABENCH_HAVE_OMPL
@@ -14,76 +16,107 @@
 #endif
 
 namespace urabench::planners {
-namespace {
 
-using Factory = std::function<std::unique_ptr<StaticPlanner>(const nlohmann::json&)>;
-struct Entry {
-  std::string_view name;
-  std::string_view summary;
-  Factory make;
-};
+std::string_view to_string(EntryKind kind) { return kind == EntryKind::static_planner ? "static" : "replanner"; }
 
-std::unique_ptr<StaticPlanner> make_astar(std::string_view name, AStarParams base, const nlohmann::json& o) {
-  return std::make_unique<AStar>(std::string(name), base.with(o, std::string(name)));
+void Catalogue::add(CatalogueEntry entry) {
+  if (entry.name.empty() || !entry.make) throw core::InputError("a catalogue entry needs a name and a factory");
+  if (!entry.parameters) entry.parameters = [] { return std::vector<ParamDoc>{}; };
+  std::unique_lock lock(mutex_);
+  for (const CatalogueEntry& e : entries_) {
+    if (e.name == entry.name) throw core::InputError(fmt::format("planner '{}' is registered twice", entry.name));
+  }
+  entries_.push_back(std::move(entry));
 }
 
-// One line per planner: adding a planner is a header, a source file and a line here.
-const std::vector<Entry>& entries() {
-  static const std::vector<Entry> table = {
-      {"astar", "A* on the map thresholded at 0.5",
-       [](const nlohmann::json& o) { return make_astar("astar", AStarParams{}, o); }},
-      {"astar30", "A** (the paper): A* on the map thresholded at 0.3",
-       [](const nlohmann::json& o) { return make_astar("astar30", AStarParams{.threshold = 0.3f}, o); }},
-      {"dijkstra", "Dijkstra on the map thresholded at 0.5",
-       [](const nlohmann::json& o) {
-         return make_astar("dijkstra", AStarParams{.heuristic = search::HeuristicKind::zero}, o);
-       }},
-      {"wastar", "weighted A* (weight 2) on the map thresholded at 0.5",
-       [](const nlohmann::json& o) { return make_astar("wastar", AStarParams{.weight = 2.0}, o); }},
-      {"urastar", "URA* (the paper): anytime ARA* on the continuous map, eps 6.2 -> 1",
-       [](const nlohmann::json& o) { return std::make_unique<UraStar>("urastar", UraStarParams{}.with(o, "urastar")); }},
-      {"rrtstar", "RRT* on the map thresholded at 0.5 (step 5, radius 50, 10000 iterations)",
-       [](const nlohmann::json& o) { return std::make_unique<RrtStar>("rrtstar", RrtStarParams{}.with(o, "rrtstar")); }},
+const CatalogueEntry* Catalogue::find(std::string_view name) const {
+  std::shared_lock lock(mutex_);
+  for (const CatalogueEntry& e : entries_) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+std::vector<const CatalogueEntry*> Catalogue::entries() const {
+  std::shared_lock lock(mutex_);
+  std::vector<const CatalogueEntry*> out;
+  for (const CatalogueEntry& e : entries_) out.push_back(&e);
+  return out;
+}
+
+std::vector<std::string> Catalogue::names(EntryKind kind) const {
+  std::vector<std::string> out;
+  for (const CatalogueEntry* e : entries()) {
+    if (e->kind == kind) out.push_back(e->name);
+  }
+  return out;
+}
+
+namespace {
+
+// This library's planners: adding one is its header and source file and one entry here.
+void add_static_planners(Catalogue& c) {
+  c.add(static_entry<AStar>("astar", "A* on the map thresholded at 0.5", AStarParams{}));
+  c.add(static_entry<AStar>("astar30", "A** (the paper): A* on the map thresholded at 0.3",
+                            AStarParams{.threshold = 0.3f}));
+  c.add(static_entry<AStar>("dijkstra", "Dijkstra on the map thresholded at 0.5",
+                            AStarParams{.heuristic = search::HeuristicKind::zero}));
+  c.add(static_entry<AStar>("wastar", "weighted A* (weight 2) on the map thresholded at 0.5", AStarParams{.weight = 2.0}));
+  c.add(static_entry<UraStar>("urastar", "URA* (the paper): anytime ARA* on the continuous map, eps 6.2 -> 1",
+                              UraStarParams{}));
+  c.add(static_entry<RrtStar>("rrtstar", "RRT* on the map thresholded at 0.5 (step 5, radius 50, 10000 iterations)",
+                              RrtStarParams{}));
 #ifdef URABENCH_HAVE_OMPL
-      // In its own module, so that only processes that plan with it load libompl (ompl_module.hpp).
-      {"ompl-rrtstar", "OMPL's RRTstar on the map thresholded at 0.5 (baseline for rrtstar)",
-       [](const nlohmann::json& o) {
-         static auto* const make = core::module_function<ompl_module::MakePlanner>(ompl_module::kName,
-                                                                                  ompl_module::kMakePlanner);
-         return std::unique_ptr<StaticPlanner>(make(o));
-       }},
+  // In its own module, so that only processes that plan with it load libompl (ompl_module.hpp);
+  // its parameters are listed from the header's declarations without loading it.
+  c.add({EntryKind::static_planner, "ompl-rrtstar", "OMPL's RRTstar on the map thresholded at 0.5 (baseline for rrtstar)",
+         [] { return describe_params(OmplRrtStarParams{}); },
+         [](const nlohmann::json& o) -> std::unique_ptr<PlannerBase> {
+           static auto* const make = core::module_function<ompl_module::MakePlanner>(ompl_module::kName,
+                                                                                    ompl_module::kMakePlanner);
+           return std::unique_ptr<StaticPlanner>(make(o));
+         }});
 #endif
-  };
-  return table;
+}
+
+[[noreturn]] void unknown(std::string_view name) {
+  throw core::InputError(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(static_planner_names(), ", ")));
+}
+
+const CatalogueEntry* find_static(std::string_view name) {
+  const CatalogueEntry* e = catalogue().find(name);
+  return e != nullptr && e->kind == EntryKind::static_planner ? e : nullptr;
 }
 
 }  // namespace
 
-std::unique_ptr<StaticPlanner> make_static_planner(std::string_view name, const nlohmann::json& overrides) {
-  for (const Entry& e : entries()) {
-    if (e.name == name) return e.make(overrides);
-  }
-  throw core::InputError(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(static_planner_names(), ", ")));
+Catalogue& catalogue() {
+  static Catalogue* const c = [] {
+    auto* made = new Catalogue();  // never destroyed: planners may be built during static destruction
+    add_static_planners(*made);
+    return made;
+  }();
+  return *c;
 }
 
-std::vector<std::string> static_planner_names() {
-  std::vector<std::string> names;
-  for (const Entry& e : entries()) names.emplace_back(e.name);
-  return names;
+std::unique_ptr<StaticPlanner> make_static_planner(std::string_view name, const nlohmann::json& overrides) {
+  const CatalogueEntry* e = find_static(name);
+  if (e == nullptr) unknown(name);
+  std::unique_ptr<PlannerBase> made = e->make(overrides);
+  auto* planner = dynamic_cast<StaticPlanner*>(made.get());
+  if (planner == nullptr) throw std::logic_error("catalogue entry '" + e->name + "' did not make a static planner");
+  made.release();
+  return std::unique_ptr<StaticPlanner>(planner);
 }
+
+std::vector<std::string> static_planner_names() { return catalogue().names(EntryKind::static_planner); }
 
 std::string static_planner_summary(std::string_view name) {
-  for (const Entry& e : entries()) {
-    if (e.name == name) return std::string(e.summary);
-  }
-  throw core::InputError(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(static_planner_names(), ", ")));
+  const CatalogueEntry* e = find_static(name);
+  if (e == nullptr) unknown(name);
+  return e->summary;
 }
 
-bool is_static_planner(std::string_view name) {
-  for (const Entry& e : entries()) {
-    if (e.name == name) return true;
-  }
-  return false;
-}
+bool is_static_planner(std::string_view name) { return find_static(name) != nullptr; }
 
 }  // namespace urabench::planners

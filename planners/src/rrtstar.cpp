@@ -16,55 +16,8 @@ namespace urabench::planners {
 
 using sampling::RrtTree;
 
-nlohmann::json RrtStarParams::to_json() const {
-  return {{"threshold", threshold},
-          {"step_size", step_size},
-          {"radius", radius},
-          {"iterations", iterations},
-          {"goal_bias", goal_bias},
-          {"sampling", sample_free_new ? "free_new" : "uniform"},
-          {"steering", steer_truncate ? "truncate" : "round"},
-          {"choose_parent", oldest_parent ? "oldest" : "cheapest"},
-          {"goal_connection", goal_any_distance ? "line_of_sight" : "radius"},
-          {"collision_line", tcod_line ? "tcod" : "urabench"},
-          {"random_stream", python_seed_zero ? "authors" : (python_stream ? "python" : "urabench")}};
-}
-
-namespace {
-// A two-valued string parameter: false for `first`, true for `second`, else InputError.
-bool choice(const std::string& planner, const std::string& key, const std::string& value, const char* first,
-            const char* second) {
-  if (value == first) return false;
-  if (value == second) return true;
-  throw core::InputError(fmt::format("{}: {} must be \"{}\" or \"{}\", got \"{}\"", planner, key, first, second, value));
-}
-}  // namespace
-
 RrtStarParams RrtStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
-  RrtStarParams p = *this;
-  ParamReader reader(overrides, planner);
-  // iterations: the sampling loop's trip count, bounded up front.
-  reader.read("threshold", p.threshold, core::closed(0.0f, 1.0f))
-      .read("step_size", p.step_size, core::closed(1.0, 1e6))
-      .read("radius", p.radius, core::closed(1.0, 1e6))
-      .read("iterations", p.iterations, core::closed<std::uint32_t>(0, 100'000'000))
-      .read("goal_bias", p.goal_bias, core::closed(0.0, 1.0));
-  std::string sampling = p.sample_free_new ? "free_new" : "uniform", steering = p.steer_truncate ? "truncate" : "round";
-  std::string parent = p.oldest_parent ? "oldest" : "cheapest", goal = p.goal_any_distance ? "line_of_sight" : "radius";
-  std::string line = p.tcod_line ? "tcod" : "urabench", stream = p.python_seed_zero ? "authors" : (p.python_stream ? "python" : "urabench");
-  reader.read("sampling", sampling).read("steering", steering).read("choose_parent", parent).read("goal_connection", goal)
-      .read("collision_line", line).read("random_stream", stream);
-  reader.finish();
-  p.sample_free_new = choice(planner, "sampling", sampling, "uniform", "free_new");
-  p.steer_truncate = choice(planner, "steering", steering, "round", "truncate");
-  p.oldest_parent = choice(planner, "choose_parent", parent, "cheapest", "oldest");
-  p.goal_any_distance = choice(planner, "goal_connection", goal, "radius", "line_of_sight");
-  p.tcod_line = choice(planner, "collision_line", line, "urabench", "tcod");
-  if (stream != "urabench" && stream != "python" && stream != "authors") {
-    throw core::InputError(fmt::format("{}: random_stream must be \"urabench\", \"python\" or \"authors\", got \"{}\"", planner, stream));
-  }
-  p.python_stream = stream != "urabench";
-  p.python_seed_zero = stream == "authors";
+  RrtStarParams p = read_params(*this, overrides, planner);
   if (!(p.radius >= p.step_size)) throw core::InputError(planner + ": radius must be >= step_size");
   return p;
 }
@@ -222,16 +175,16 @@ PlanResult RrtStar::plan(const PlanningProblem& problem) {
   // Every iteration draws the same three numbers, so a run's first k iterations do not depend on
   // how many follow (more iterations never give a worse path for the same seed).
   std::mt19937_64 rng(problem.seed);
-  PythonRandom python(params_.python_seed_zero ? 0 : problem.seed);
+  PythonRandom python(params_.python_seed_zero() ? 0 : problem.seed);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
   std::uniform_int_distribution<int> ux(0, m.width() - 1), uy(0, m.height() - 1);
   const auto draw_cell = [&]() -> Cell {
-    if (!params_.python_stream) return {ux(rng), uy(rng)};
+    if (!params_.python_stream()) return {ux(rng), uy(rng)};
     const int x = python.randint(0, m.width() - 1);  // the x of their tuple is drawn first
     return {x, python.randint(0, m.height() - 1)};
   };
   const auto draw_coin = [&] {
-    if (!params_.python_stream) return coin(rng);
+    if (!params_.python_stream()) return coin(rng);
     return params_.goal_bias > 0.0 ? python.next_uint32() / 4294967296.0 : 1.0;
   };
   for (std::uint32_t it = 0; it < params_.iterations; ++it) {

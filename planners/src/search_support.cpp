@@ -28,21 +28,6 @@ ParamReader::ParamReader(const nlohmann::json& overrides, std::string planner)
   if (!overrides_.is_object()) throw core::InputError(planner_ + ": parameters must be a table of key = value");
 }
 
-namespace {
-thread_local ParamDeclarationCapture* innermost_capture = nullptr;
-}  // namespace
-
-ParamDeclarationCapture::ParamDeclarationCapture() : outer_(innermost_capture) { innermost_capture = this; }
-ParamDeclarationCapture::~ParamDeclarationCapture() { innermost_capture = outer_; }
-
-void ParamDeclarationCapture::record(const std::string& key, std::string range) {
-  if (innermost_capture == nullptr) return;
-  for (const ParamDeclaration& d : innermost_capture->declared_) {
-    if (d.key == key) return;
-  }
-  innermost_capture->declared_.push_back({key, std::move(range)});
-}
-
 void ParamReader::finish() const {
   for (const auto& [key, value] : overrides_.items()) {
     if (!known_.contains(key)) {

@@ -135,36 +135,8 @@ double trace_with_cost(const search::AraWorkspace& ws, const UraModel& model, st
 
 }  // namespace
 
-nlohmann::json UraStarParams::to_json() const {
-  return {{"alpha", alpha},   {"epsilon0", epsilon0},       {"epsilon_step", epsilon_step},
-          {"w_p", w_p},       {"w_d", w_d},
-          {"time_budget_s", time_budget_s}, {"count_expanded", count_heap_pops ? "heap_pops" : "states"},
-          {"tie_breaking", authors_ties ? "authors" : "h"}};
-}
-
 UraStarParams UraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
-  UraStarParams p = *this;
-  ParamReader reader(overrides, planner);
-  // Ranges: weights >= 0 keep step costs non-negative; 1e9 keeps eps * h and the costs far from
-  // overflow; the pass count is bounded below (check_ara_passes).
-  reader.read("alpha", p.alpha, core::closed(-1e9, 1e9))
-      .read("epsilon0", p.epsilon0, core::closed(1.0, 1e9))
-      .read("epsilon_step", p.epsilon_step, core::above(0.0, 1e9))
-      .read("w_p", p.w_p, core::closed(0.0, 1e9))
-      .read("w_d", p.w_d, core::closed(0.0, 1e9))
-      .read("time_budget_s", p.time_budget_s, core::closed(0.0, 1e9));
-  std::string counting = p.count_heap_pops ? "heap_pops" : "states";
-  std::string ties = p.authors_ties ? "authors" : "h";
-  reader.read("count_expanded", counting).read("tie_breaking", ties);
-  reader.finish();
-  if (ties != "h" && ties != "authors") {
-    throw core::InputError(planner + ": tie_breaking must be \"h\" or \"authors\", got \"" + ties + "\"");
-  }
-  p.authors_ties = ties == "authors";
-  if (counting != "states" && counting != "heap_pops") {
-    throw core::InputError(planner + ": count_expanded must be \"states\" or \"heap_pops\", got \"" + counting + "\"");
-  }
-  p.count_heap_pops = counting == "heap_pops";
+  UraStarParams p = read_params(*this, overrides, planner);
   check_ara_passes(p.epsilon0, p.epsilon_step, planner);
   return p;
 }

@@ -21,6 +21,12 @@ urabench_test(test_experiments
   DEPS urabench::harness)
 target_compile_definitions(test_experiments PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The catalogue's registration API, with a toy planner registered by the test (in process).
+urabench_test(test_catalogue
+  SOURCES catalogue_test.cpp
+  DEPS urabench::harness urabench::analysis)
+target_compile_definitions(test_catalogue PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 urabench_test(test_merge
   SOURCES merge_test.cpp
   DEPS urabench::analysis)

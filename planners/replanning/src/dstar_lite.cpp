@@ -2,39 +2,10 @@
 
 #include <stdexcept>
 
-#include "params_support.hpp"
 
 namespace urabench::replanning {
 
-nlohmann::json DStarLiteParams::to_json() const {
-  return {{"belief", to_string(belief.kind)},
-          {"belief_threshold", belief.threshold},
-          {"heuristic", to_string(heuristic)},
-          {"check_invariants", check_invariants},
-          {"diagonal_cost", diagonal_cost},
-          {"rhs_after_obstacle", rhs_infinite_after_obstacle ? "infinity" : "best_successor"},
-          {"tie_breaking", authors_ties ? "authors" : "urabench"}};
-}
 
-DStarLiteParams DStarLiteParams::with(const nlohmann::json& overrides, const std::string& planner) const {
-  DStarLiteParams p = *this;
-  std::string belief_name = to_string(p.belief.kind), heuristic_name = to_string(p.heuristic);
-  planners::ParamReader reader(overrides, planner);
-  reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold, detail::kBeliefThresholdRange).read("heuristic", heuristic_name)
-      .read("check_invariants", p.check_invariants);
-  std::string rhs_rule = p.rhs_infinite_after_obstacle ? "infinity" : "best_successor";
-  std::string ties = p.authors_ties ? "authors" : "urabench";
-  // A diagonal's cost: sqrt(2) is its length; the authors' D* Lite used 2 and their RRA* 1.
-  reader.read("diagonal_cost", p.diagonal_cost, core::closed(1.0, 2.0))
-      .read("rhs_after_obstacle", rhs_rule)
-      .read("tie_breaking", ties);
-  reader.finish();
-  p.rhs_infinite_after_obstacle = detail::finish_choice(planner, "rhs_after_obstacle", rhs_rule, "best_successor", "infinity");
-  p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "urabench", "authors");
-  detail::finish_belief(planner, belief_name, p.belief);
-  p.heuristic = detail::finish_heuristic(planner, heuristic_name);
-  return p;
-}
 
 DStarLite::DStarLite(DStarLiteParams params, std::string name) : name_(std::move(name)), params_(params) {}
 

@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <functional>
-
 #include "urabench/core/error.hpp"
 #include "urabench/replanning/dstar_lite.hpp"
 #include "urabench/replanning/rra_star.hpp"
@@ -12,52 +10,65 @@
 namespace urabench::replanning {
 namespace {
 
-struct Entry {
-  std::string_view name;
-  std::string_view summary;
-  std::function<std::unique_ptr<Replanner>(const nlohmann::json&)> make;
-};
+using planners::CatalogueEntry;
+using planners::EntryKind;
 
-// One line per replanner.
-const std::vector<Entry>& entries() {
-  static const std::vector<Entry> table = {
-      {"rrastar", "Rapidly Replanning A* (Ganganath et al. 2016), all-free initial belief",
-       [](const nlohmann::json& o) { return std::make_unique<RraStar>(RraStarParams{}.with(o, "rrastar")); }},
-      {"dstarlite", "D* Lite (Koenig & Likhachev 2002), all-free initial belief",
-       [](const nlohmann::json& o) { return std::make_unique<DStarLite>(DStarLiteParams{}.with(o, "dstarlite")); }},
-      {"urdstar", "URD* (the paper): URA* tree + D* Lite repairs with the URD* heuristic",
-       [](const nlohmann::json& o) { return std::make_unique<UrdStar>(UrdStarParams{}.with(o, "urdstar")); }},
-  };
-  return table;
+// A replanner whose constructor is Planner(Params params).
+template <class Planner, class Params>
+CatalogueEntry replanner_entry(std::string name, std::string summary, Params defaults) {
+  return planners::make_entry(EntryKind::replanner, std::move(name), std::move(summary), std::move(defaults),
+                              [](const std::string&, Params p) { return std::make_unique<Planner>(std::move(p)); });
+}
+
+// This library's replanners: adding one is its header and source file and one entry here.
+void add_replanners(planners::Catalogue& c) {
+  c.add(replanner_entry<RraStar>("rrastar", "Rapidly Replanning A* (Ganganath et al. 2016), all-free initial belief",
+                                 RraStarParams{}));
+  c.add(replanner_entry<DStarLite>("dstarlite", "D* Lite (Koenig & Likhachev 2002), all-free initial belief",
+                                   DStarLiteParams{}));
+  c.add(replanner_entry<UrdStar>("urdstar", "URD* (the paper): URA* tree + D* Lite repairs with the URD* heuristic",
+                                 UrdStarParams{}));
+}
+
+[[noreturn]] void unknown(std::string_view name) {
+  throw core::InputError(fmt::format("unknown replanner '{}' (known: {})", name, fmt::join(replanner_names(), ", ")));
+}
+
+const CatalogueEntry* find_replanner(std::string_view name) {
+  const CatalogueEntry* e = catalogue().find(name);
+  return e != nullptr && e->kind == EntryKind::replanner ? e : nullptr;
 }
 
 }  // namespace
 
-std::unique_ptr<Replanner> make_replanner(std::string_view name, const nlohmann::json& overrides) {
-  for (const Entry& e : entries()) {
-    if (e.name == name) return e.make(overrides);
-  }
-  throw core::InputError(fmt::format("unknown replanner '{}' (known: {})", name, fmt::join(replanner_names(), ", ")));
+const planners::Catalogue& catalogue() {
+  // Once per process, thread-safe (a function-local static's initialisation).
+  static const bool added = [] {
+    add_replanners(planners::catalogue());
+    return true;
+  }();
+  (void)added;
+  return planners::catalogue();
 }
 
-std::vector<std::string> replanner_names() {
-  std::vector<std::string> names;
-  for (const Entry& e : entries()) names.emplace_back(e.name);
-  return names;
+std::unique_ptr<Replanner> make_replanner(std::string_view name, const nlohmann::json& overrides) {
+  const CatalogueEntry* e = find_replanner(name);
+  if (e == nullptr) unknown(name);
+  std::unique_ptr<planners::PlannerBase> made = e->make(overrides);
+  auto* replanner = dynamic_cast<Replanner*>(made.get());
+  if (replanner == nullptr) throw std::logic_error("catalogue entry '" + e->name + "' did not make a replanner");
+  made.release();
+  return std::unique_ptr<Replanner>(replanner);
 }
+
+std::vector<std::string> replanner_names() { return catalogue().names(EntryKind::replanner); }
 
 std::string replanner_summary(std::string_view name) {
-  for (const Entry& e : entries()) {
-    if (e.name == name) return std::string(e.summary);
-  }
-  throw core::InputError(fmt::format("unknown replanner '{}' (known: {})", name, fmt::join(replanner_names(), ", ")));
+  const CatalogueEntry* e = find_replanner(name);
+  if (e == nullptr) unknown(name);
+  return e->summary;
 }
 
-bool is_replanner(std::string_view name) {
-  for (const Entry& e : entries()) {
-    if (e.name == name) return true;
-  }
-  return false;
-}
+bool is_replanner(std::string_view name) { return find_replanner(name) != nullptr; }
 
 }  // namespace urabench::replanning

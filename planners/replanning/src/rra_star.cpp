@@ -1,6 +1,5 @@
 #include "urabench/replanning/rra_star.hpp"
 
-#include "params_support.hpp"
 #include "urabench/core/neighbourhood.hpp"
 
 namespace urabench::replanning {
@@ -8,34 +7,7 @@ namespace urabench::replanning {
 using planners::search::kClosed;
 using planners::search::kNotQueued;
 
-nlohmann::json RraStarParams::to_json() const {
-  return {{"belief", to_string(belief.kind)},
-          {"belief_threshold", belief.threshold},
-          {"heuristic", to_string(heuristic)},
-          {"diagonal_cost", diagonal_cost},
-          {"repair", repair_when_next_blocked ? "next_blocked" : "on_change"},
-          {"better_parent", f_only_better_parent ? "f_only" : "g_and_parent"},
-          {"tie_breaking", authors_ties ? "authors" : "h"}};
-}
 
-RraStarParams RraStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
-  RraStarParams p = *this;
-  std::string belief_name = to_string(p.belief.kind), heuristic_name = to_string(p.heuristic);
-  planners::ParamReader reader(overrides, planner);
-  reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold, detail::kBeliefThresholdRange).read("heuristic", heuristic_name);
-  std::string repair = p.repair_when_next_blocked ? "next_blocked" : "on_change";
-  std::string parent = p.f_only_better_parent ? "f_only" : "g_and_parent";
-  std::string ties = p.authors_ties ? "authors" : "h";
-  reader.read("diagonal_cost", p.diagonal_cost, core::closed(1.0, 2.0)).read("repair", repair).read("better_parent", parent);
-  reader.read("tie_breaking", ties);
-  reader.finish();
-  p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "h", "authors");
-  p.repair_when_next_blocked = detail::finish_choice(planner, "repair", repair, "on_change", "next_blocked");
-  p.f_only_better_parent = detail::finish_choice(planner, "better_parent", parent, "g_and_parent", "f_only");
-  detail::finish_belief(planner, belief_name, p.belief);
-  p.heuristic = detail::finish_heuristic(planner, heuristic_name);
-  return p;
-}
 
 RraStar::RraStar(RraStarParams params, std::string name) : name_(std::move(name)), params_(params) {}
 

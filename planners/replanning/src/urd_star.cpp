@@ -4,88 +4,16 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "params_support.hpp"
 
 namespace urabench::replanning {
 
-nlohmann::json UrdStarParams::to_json() const {
-  return {{"belief", to_string(belief.kind)},
-          {"belief_threshold", belief.threshold},
-          {"alpha", tree.alpha},
-          {"epsilon0", tree.epsilon0},
-          {"epsilon_step", tree.epsilon_step},
-          {"straight_step", straight_step},
-          {"diagonal_step", diagonal_step},
-          {"heuristic", to_string(heuristic)},
-          {"u_offset", u_offset},
-          {"gamma0", gamma0},
-          {"gamma_period", gamma_period},
-          {"gamma_divisor", gamma_divisor},
-          {"gamma_increment", gamma_increment},
-          {"stall_steps", stall_steps},
-          {"detect_oscillation", detect_oscillation},
-          {"heuristic_origin", heuristic_from_start ? "start" : "robot"},
-          {"rhs_after_obstacle", rhs_infinite_after_obstacle ? "infinity" : "best_successor"},
-          {"tie_breaking", authors_ties ? "authors" : "urabench"},
-          {"tree_seed", tree_as_built ? "as_built" : "repaired"},
-          {"reset_rule", authors_reset_rule ? "authors" : "urabench"},
-          {"tree_passes", tree.epsilon_in_priority ? "ara" : "authors"},
-          {"tree_cells", tree.expanded_only ? "expanded" : "reached"},
-          {"tree_step_cost", tree.charge_reached_cell ? "reached_cell" : "entered_cell"},
-          {"repair_costs", repair_step_costs ? "steps" : "belief"},
-          {"bounded_reexpansion", bounded_reexpansion},
-          {"check_invariants", check_invariants}};
-}
 
 UrdStarParams UrdStarParams::with(const nlohmann::json& overrides, const std::string& planner) const {
-  UrdStarParams p = *this;
-  std::string belief_name = to_string(p.belief.kind), heuristic_name = to_string(p.heuristic);
-  planners::ParamReader reader(overrides, planner);
-  reader.read("belief", belief_name).read("belief_threshold", p.belief.threshold, detail::kBeliefThresholdRange)
-      // As URA*'s; positive step terms keep every move's cost positive, which D* Lite needs.
-      .read("alpha", p.tree.alpha, core::closed(-1e9, 1e9))
-      .read("epsilon0", p.tree.epsilon0, core::closed(1.0, 1e9))
-      .read("epsilon_step", p.tree.epsilon_step, core::above(0.0, 1e9))
-      .read("straight_step", p.straight_step, core::above(0.0, 1e9))
-      .read("diagonal_step", p.diagonal_step, core::above(0.0, 1e9))
-      .read("heuristic", heuristic_name)
-      .read("u_offset", p.u_offset, core::above(0.0, 1e9))
-      .read("gamma0", p.gamma0, core::closed(0.0, 1e9))
-      .read("gamma_period", p.gamma_period)  // any count: 0 never resets, n every n replans
-      .read("gamma_divisor", p.gamma_divisor, core::above(0.0, 1e9))
-      .read("gamma_increment", p.gamma_increment, core::closed(-1e9, 1e9))
-      .read("stall_steps", p.stall_steps)  // any count: 0 disables
-      .read("detect_oscillation", p.detect_oscillation).read("bounded_reexpansion", p.bounded_reexpansion)
-      .read("check_invariants", p.check_invariants);
-  std::string origin = p.heuristic_from_start ? "start" : "robot";
-  std::string rhs_rule = p.rhs_infinite_after_obstacle ? "infinity" : "best_successor";
-  std::string ties = p.authors_ties ? "authors" : "urabench";
-  std::string seed = p.tree_as_built ? "as_built" : "repaired";
-  std::string repair_costs = p.repair_step_costs ? "steps" : "belief";
-  reader.read("heuristic_origin", origin).read("rhs_after_obstacle", rhs_rule).read("tie_breaking", ties);
-  std::string passes = p.tree.epsilon_in_priority ? "ara" : "authors";
-  std::string tree_cells = p.tree.expanded_only ? "expanded" : "reached";
-  std::string tree_step = p.tree.charge_reached_cell ? "reached_cell" : "entered_cell";
-  std::string reset_rule = p.authors_reset_rule ? "authors" : "urabench";
-  reader.read("reset_rule", reset_rule);
-  reader.read("tree_seed", seed).read("repair_costs", repair_costs).read("tree_passes", passes).read("tree_cells", tree_cells)
-      .read("tree_step_cost", tree_step);
-  reader.finish();
-  p.authors_reset_rule = detail::finish_choice(planner, "reset_rule", reset_rule, "urabench", "authors");
-  p.tree.charge_reached_cell = detail::finish_choice(planner, "tree_step_cost", tree_step, "entered_cell", "reached_cell");
-  p.tree.epsilon_in_priority = !detail::finish_choice(planner, "tree_passes", passes, "ara", "authors");
-  p.tree.expanded_only = !detail::finish_choice(planner, "tree_cells", tree_cells, "expanded", "reached");
-  p.tree_as_built = detail::finish_choice(planner, "tree_seed", seed, "repaired", "as_built");
-  p.repair_step_costs = detail::finish_choice(planner, "repair_costs", repair_costs, "belief", "steps");
+  UrdStarParams p = planners::read_params(*this, overrides, planner);
   // The step model's straight move costs 1 (CostModel::Kind::length), as the authors' does.
   if (p.repair_step_costs && p.straight_step != 1.0) {
     throw core::InputError(planner + ": repair_costs = \"steps\" needs straight_step = 1");
   }
-  p.rhs_infinite_after_obstacle = detail::finish_choice(planner, "rhs_after_obstacle", rhs_rule, "best_successor", "infinity");
-  p.authors_ties = detail::finish_choice(planner, "tie_breaking", ties, "urabench", "authors");
-  p.heuristic_from_start = detail::finish_choice(planner, "heuristic_origin", origin, "robot", "start");
-  detail::finish_belief(planner, belief_name, p.belief);
-  p.heuristic = detail::finish_heuristic(planner, heuristic_name);
   planners::check_ara_passes(p.tree.epsilon0, p.tree.epsilon_step, planner);
   return p;
 }

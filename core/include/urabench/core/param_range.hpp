@@ -1,8 +1,8 @@
 #pragma once
 // The values a numeric parameter may take, and the one checked read of a parameter from JSON (a
 // config file, `--param key=value`, a probability-source table). Every planner, simulation and
-// source parameter declares its range once, next to the reader that reads it, so that the planner
-// catalogue of issue 16 can later absorb (name, default, range, doc) in one table.
+// source parameter declares its range once: a planner's in its params struct's fields()
+// (planners/params.hpp), with its name, default and doc, which `urabench planners` lists.
 //
 // Why a checked read: nlohmann's get<std::uint32_t>() wraps 4294967297 to 1 without a word, and a
 // float such as 1e11 would be truncated into an int; an unbounded count is a loop that never ends.

@@ -4,6 +4,8 @@
 // length (1 or sqrt(2)). Also Dijkstra (zero heuristic) and weighted A* (weight > 1).
 #include <string>
 
+#include "urabench/core/param_range.hpp"
+#include "urabench/planners/params.hpp"
 #include "urabench/planners/planner.hpp"
 #include "urabench/planners/search/best_first.hpp"
 #include "urabench/planners/search/heuristics.hpp"
@@ -16,9 +18,20 @@ struct AStarParams {
   double weight = 1.0;
   bool corner_cutting = true;  // the authors' code cuts corners (only the target cell is tested)
 
-  nlohmann::json to_json() const;
-  // Applies overrides (keys: threshold, heuristic, weight, corner_cutting) on top of *this.
-  AStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
+  // Every parameter, declared once (planners/params.hpp).
+  template <class V>
+  void fields(V& v) {
+    v.param("threshold", threshold, core::closed(0.0f, 1.0f), "a cell is traversable iff M(s) >= threshold");
+    v.named("heuristic", heuristic, [](search::HeuristicKind k) { return search::to_string(k); },
+            search::parse_heuristic, "octile, euclidean, zero (Dijkstra) or authors (euclidean + 2 Chebyshev, inadmissible)");
+    v.param("weight", weight, core::closed(1.0, 1e9), "weighted A*: f = g + weight * h (1: optimal)");
+    v.param("corner_cutting", corner_cutting, "a diagonal move may pass a blocked side cell (false: MovingAI's rule)");
+  }
+  nlohmann::json to_json() const { return write_params(*this); }
+  // Applies overrides (keys as in fields) on top of *this; throws core::InputError.
+  AStarParams with(const nlohmann::json& overrides, const std::string& planner) const {
+    return read_params(*this, overrides, planner);
+  }
 };
 
 class AStar final : public StaticPlanner {

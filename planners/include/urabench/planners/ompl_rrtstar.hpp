@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <string>
 
+#include "urabench/core/param_range.hpp"
+#include "urabench/planners/params.hpp"
 #include "urabench/planners/planner.hpp"
 
 namespace urabench::planners {
@@ -24,8 +26,20 @@ struct OmplRrtStarParams {
   double goal_bias = 0.05;      // OMPL's default
   double rewire_factor = 1.1;   // OMPL's default
 
-  nlohmann::json to_json() const;
-  OmplRrtStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
+  // Every parameter, declared once (planners/params.hpp). iterations: the sampling loop's trip
+  // count, bounded up front as for rrtstar.
+  template <class V>
+  void fields(V& v) {
+    v.param("threshold", threshold, core::closed(0.0f, 1.0f), "a cell is traversable iff M(s) >= threshold");
+    v.param("range", range, core::above(0.0, 1e6), "OMPL's range: the longest motion (cells)");
+    v.param("iterations", iterations, core::closed<std::uint32_t>(0, 100'000'000), "samples drawn");
+    v.param("goal_bias", goal_bias, core::closed(0.0, 1.0), "probability of sampling the goal");
+    v.param("rewire_factor", rewire_factor, core::closed(1.0, 1e6), "OMPL's k-nearest rewiring factor");
+  }
+  nlohmann::json to_json() const { return write_params(*this); }
+  OmplRrtStarParams with(const nlohmann::json& overrides, const std::string& planner) const {
+    return read_params(*this, overrides, planner);
+  }
 };
 
 class OmplRrtStar final : public StaticPlanner {

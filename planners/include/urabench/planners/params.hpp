@@ -1,8 +1,13 @@
 #pragma once
 // Reads planner parameter overrides from JSON (the config file or the command line), refusing
 // unknown keys and wrong types with a message that names the planner and the key.
+#include <functional>
+#include <memory>
+#include <stdexcept>
 #include <set>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -13,34 +18,7 @@
 namespace urabench::planners {
 
 // Numbers are read through core::read_in_range: integers never wrap, and a parameter read with a
-// range (declared once, at its read in the planner's `with`) is refused outside it, naming the
-// planner, the parameter, the value and the range.
-// What `urabench planners` shows of a parameter: its key and, for a number, its declared range.
-struct ParamDeclaration {
-  std::string key;
-  std::string range;  // e.g. "[1, 1e+06]", "1..100000"; empty for booleans and strings
-};
-
-// While one lives on a thread, every ParamReader on that thread records the keys it reads (once
-// each, in reading order) with their ranges: building a planner with no overrides inside one lists
-// what the planner accepts, from the reader itself, so the list cannot drift from what is read.
-// Captures nest; a reader inside a dlopen'ed module (ompl-rrtstar) records into the module's own
-// copy and is not seen.
-class ParamDeclarationCapture {
- public:
-  ParamDeclarationCapture();
-  ~ParamDeclarationCapture();
-  ParamDeclarationCapture(const ParamDeclarationCapture&) = delete;
-  ParamDeclarationCapture& operator=(const ParamDeclarationCapture&) = delete;
-  const std::vector<ParamDeclaration>& declarations() const { return declared_; }
-  // Records into the innermost capture of this thread, if any.
-  static void record(const std::string& key, std::string range);
-
- private:
-  std::vector<ParamDeclaration> declared_;
-  ParamDeclarationCapture* outer_;
-};
-
+// range is refused outside it, naming the planner, the parameter, the value and the range.
 class ParamReader {
  public:
   ParamReader(const nlohmann::json& overrides, std::string planner);
@@ -52,7 +30,6 @@ class ParamReader {
       return read(key, value, core::ParamRange<T>{});
     } else {
       known_.insert(key);
-      ParamDeclarationCapture::record(key, "");
       if (!overrides_.contains(key)) return *this;
       const auto& v = overrides_.at(key);
       if constexpr (std::is_same_v<T, bool>) {
@@ -70,7 +47,6 @@ class ParamReader {
   template <class T>
   ParamReader& read(const std::string& key, T& value, const core::ParamRange<T>& range) {
     known_.insert(key);
-    ParamDeclarationCapture::record(key, range.describe());
     const std::string where = planner_ + ": parameter '" + key + "'";
     if (overrides_.contains(key)) {
       value = core::read_in_range(overrides_.at(key), range, where);
@@ -92,6 +68,193 @@ class ParamReader {
     throw core::InputError(planner_ + ": parameter '" + key + "': " + expected + ", got " + v.dump());
   }
 };
+
+// ---- Parameter declarations ------------------------------------------------------------------
+// Each params struct declares every parameter once, in the manner of OMPL's
+// ompl::base::ParamSet::declareParam, as a member template
+//
+//   template <class V> void fields(V& v) {
+//     v.param("weight", weight, core::closed(1.0, 1e9), "one-line doc");    // a number in a range
+//     v.param("corner_cutting", corner_cutting, "one-line doc");            // bool, string, any number
+//     v.choice("tie_breaking", authors_ties, {{"h", false}, {"authors", true}}, "doc");  // named values
+//     v.named("heuristic", heuristic, to_string, parse, "doc");            // an enum with its own names
+//   }
+//
+// and three visitors walk it: read_params (the struct's `with`: overrides on top of the defaults,
+// unknown keys refused), write_params (its `to_json`, the planner's parameters() that a manifest
+// records and params_hash hashes) and describe_params (what `urabench planners` lists: default,
+// range or values, doc). Key, member, range and doc are spelled once, so the three cannot drift.
+
+// One named value of a choice parameter.
+template <class T>
+struct Named {
+  const char* name;
+  T value;
+};
+template <class T>
+using Choices = std::vector<Named<T>>;
+
+// What `urabench planners` shows of one parameter.
+struct ParamDoc {
+  std::string name;
+  nlohmann::json default_value;
+  std::string range;                // numbers: e.g. "[1, 1e+06]", "1..100000"; else empty
+  std::vector<std::string> values;  // choices: the accepted names; else empty
+  std::string doc;
+};
+
+namespace detail {
+
+// "a" or "b" / "a", "b" or "c"
+inline std::string quoted_alternatives(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += "\"" + names[i] + "\"";
+  }
+  return out;
+}
+
+template <class T>
+std::string name_of(const std::string& key, const T& value, const Choices<T>& choices) {
+  for (const auto& c : choices) {
+    if (c.value == value) return c.name;
+  }
+  throw std::logic_error("parameter '" + key + "' holds a value that no choice names");
+}
+
+// Reads overrides through a ParamReader; the names of choices and enums are turned into values
+// after ParamReader::finish (unknown keys are reported before a bad value), in declaration order.
+class ReadVisitor {
+ public:
+  ReadVisitor(ParamReader& reader, std::string planner) : reader_(reader), planner_(std::move(planner)) {}
+
+  template <class T>
+  void param(const char* key, T& member, const char* /*doc*/) {
+    reader_.read(key, member);
+  }
+  template <class T>
+  void param(const char* key, T& member, const core::ParamRange<T>& range, const char* /*doc*/) {
+    reader_.read(key, member, range);
+  }
+  template <class T>
+  void choice(const char* key, T& member, const Choices<T>& choices, const char* /*doc*/) {
+    auto name = std::make_shared<std::string>(name_of(key, member, choices));
+    reader_.read(key, *name);
+    deferred_.push_back([this, key, &member, choices, name] {
+      std::vector<std::string> names;
+      for (const auto& c : choices) {
+        if (*name == c.name) {
+          member = c.value;
+          return;
+        }
+        names.emplace_back(c.name);
+      }
+      throw core::InputError(planner_ + ": " + key + " must be " + quoted_alternatives(names) + ", got \"" + *name +
+                             "\"");
+    });
+  }
+  template <class T, class ToString, class Parse>
+  void named(const char* key, T& member, ToString to_string, Parse parse, const char* /*doc*/) {
+    auto name = std::make_shared<std::string>(to_string(member));
+    reader_.read(key, *name);
+    deferred_.push_back([this, &member, parse, name] {
+      try {
+        member = parse(*name);
+      } catch (const core::InputError& e) {
+        throw core::InputError(planner_ + ": " + e.what());
+      }
+    });
+  }
+  void apply() {
+    for (auto& f : deferred_) f();
+  }
+
+ private:
+  ParamReader& reader_;
+  std::string planner_;
+  std::vector<std::function<void()>> deferred_;
+};
+
+class WriteVisitor {
+ public:
+  template <class T>
+  void param(const char* key, const T& member, const char* /*doc*/) {
+    out[key] = member;
+  }
+  template <class T>
+  void param(const char* key, const T& member, const core::ParamRange<T>& /*range*/, const char* /*doc*/) {
+    out[key] = member;
+  }
+  template <class T>
+  void choice(const char* key, const T& member, const Choices<T>& choices, const char* /*doc*/) {
+    out[key] = name_of(key, member, choices);
+  }
+  template <class T, class ToString, class Parse>
+  void named(const char* key, const T& member, ToString to_string, Parse /*parse*/, const char* /*doc*/) {
+    out[key] = to_string(member);
+  }
+  nlohmann::json out = nlohmann::json::object();
+};
+
+class DescribeVisitor {
+ public:
+  template <class T>
+  void param(const char* key, const T& member, const char* doc) {
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+      param(key, member, core::ParamRange<T>{}, doc);  // as ParamReader::read checks it
+    } else {
+      out.push_back({key, member, "", {}, doc});
+    }
+  }
+  template <class T>
+  void param(const char* key, const T& member, const core::ParamRange<T>& range, const char* doc) {
+    out.push_back({key, member, range.describe(), {}, doc});
+  }
+  template <class T>
+  void choice(const char* key, const T& member, const Choices<T>& choices, const char* doc) {
+    std::vector<std::string> names;
+    for (const auto& c : choices) names.emplace_back(c.name);
+    out.push_back({key, name_of(key, member, choices), "", std::move(names), doc});
+  }
+  template <class T, class ToString, class Parse>
+  void named(const char* key, const T& member, ToString to_string, Parse /*parse*/, const char* doc) {
+    out.push_back({key, to_string(member), "", {}, doc});
+  }
+  std::vector<ParamDoc> out;
+};
+
+}  // namespace detail
+
+// `base` with the overrides applied; core::InputError for an unknown key, a wrong type, a number
+// outside its range or a name that is not one of a choice's. Cross-field checks are the caller's.
+template <class Params>
+Params read_params(Params base, const nlohmann::json& overrides, const std::string& planner) {
+  ParamReader reader(overrides, planner);
+  detail::ReadVisitor v(reader, planner);
+  base.fields(v);
+  reader.finish();
+  v.apply();
+  return base;
+}
+
+// The parameters as JSON: what parameters() reports and params_hash hashes.
+template <class Params>
+nlohmann::json write_params(const Params& p) {
+  Params copy = p;  // fields() is one non-const template for all three visitors
+  detail::WriteVisitor v;
+  copy.fields(v);
+  return std::move(v.out);
+}
+
+// Every declared parameter with `p`'s value as its default.
+template <class Params>
+std::vector<ParamDoc> describe_params(const Params& p) {
+  Params copy = p;
+  detail::DescribeVisitor v;
+  copy.fields(v);
+  return std::move(v.out);
+}
 
 // The number of ARA* passes of the schedule epsilon0, epsilon0 - step, ..., 1 (URA*, URD*'s tree)
 // is at most this: it bounds the search loop up front, so that epsilon0 = 1e308 or

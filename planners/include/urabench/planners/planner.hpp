@@ -51,12 +51,18 @@ struct PlanResult {
   std::vector<Cell> first_path;     // anytime planners: the path of the first pass
 };
 
-class StaticPlanner {
+// What every planner in the catalogue (catalogue.hpp) is, static planner or replanner, as
+// ompl::base::Planner is for OMPL's: a name and the parameters in effect.
+class PlannerBase {
  public:
-  virtual ~StaticPlanner() = default;
+  virtual ~PlannerBase() = default;
   virtual std::string_view name() const = 0;
-  // The parameters in effect, as recorded with every result.
+  // The parameters in effect, as recorded with every result (and hashed into params_hash).
   virtual nlohmann::json parameters() const = 0;
+};
+
+class StaticPlanner : public PlannerBase {
+ public:
   // Plans one problem. Throws core::InputError for a malformed problem (no grid, start or goal
   // outside it); a problem without a solution is a failed PlanResult, not an error.
   virtual PlanResult plan(const PlanningProblem& problem) = 0;

@@ -1,5 +1,6 @@
 #pragma once
-// Planners are created by name; the harness and the CLI see only names and JSON parameters.
+// Planners are created by name; the harness and the CLI see only names and JSON parameters. The
+// names are those of the catalogue's static_planner entries (catalogue.hpp).
 #include <memory>
 #include <string>
 #include <string_view>

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "urabench/core/param_range.hpp"
+#include "urabench/planners/params.hpp"
 #include "urabench/planners/planner.hpp"
 #include "urabench/planners/sampling/bucket_grid.hpp"
 #include "urabench/planners/sampling/rrt_tree.hpp"
@@ -48,11 +50,36 @@ struct RrtStarParams {
   // cell drawn as randint(0, w - 1), then randint(0, h - 1), no coin unless goal_bias > 0;
   // src/python_random.hpp) or "authors" (the same seeded 0 for every problem, as RRT_star.py's
   // random.seed(0) does, whatever the experiment's seed).
-  bool python_stream = false;
-  bool python_seed_zero = false;  // random_stream = authors
+  enum class RandomStream { urabench, python, authors };
+  RandomStream random_stream = RandomStream::urabench;
+  bool python_stream() const { return random_stream != RandomStream::urabench; }
+  bool python_seed_zero() const { return random_stream == RandomStream::authors; }
 
-  nlohmann::json to_json() const;
-  // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
+  // Every parameter, declared once (planners/params.hpp). iterations: the sampling loop's trip
+  // count, bounded up front.
+  template <class V>
+  void fields(V& v) {
+    v.param("threshold", threshold, core::closed(0.0f, 1.0f), "a cell is traversable iff M(s) >= threshold");
+    v.param("step_size", step_size, core::closed(1.0, 1e6), "steering step (cells)");
+    v.param("radius", radius, core::closed(1.0, 1e6), "rewiring and goal connection radius (cells), >= step_size");
+    v.param("iterations", iterations, core::closed<std::uint32_t>(0, 100'000'000), "samples drawn");
+    v.param("goal_bias", goal_bias, core::closed(0.0, 1.0), "probability of sampling the goal");
+    v.choice("sampling", sample_free_new, {{"uniform", false}, {"free_new", true}},
+             "every cell, or the authors' redraw until a free cell that is not yet a vertex");
+    v.choice("steering", steer_truncate, {{"round", false}, {"truncate", true}},
+             "the steered end point rounded, or truncated as the authors' int()");
+    v.choice("choose_parent", oldest_parent, {{"cheapest", false}, {"oldest", true}},
+             "the cheapest visible vertex in the radius, or the authors' first one");
+    v.choice("goal_connection", goal_any_distance, {{"radius", false}, {"line_of_sight", true}},
+             "join the goal from a vertex in the radius, or from any that sees it (the authors')");
+    v.choice("collision_line", tcod_line, {{"urabench", false}, {"tcod", true}},
+             "line test: core::bresenham or libtcod's line (the authors')");
+    v.choice("random_stream", random_stream,
+             {{"urabench", RandomStream::urabench}, {"python", RandomStream::python}, {"authors", RandomStream::authors}},
+             "mt19937_64 by seed, Python's random by seed, or Python's seeded 0 (the authors')");
+  }
+  nlohmann::json to_json() const { return write_params(*this); }
+  // Applies overrides (keys as in fields) on top of *this; throws core::InputError.
   RrtStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
 };
 

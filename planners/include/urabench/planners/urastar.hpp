@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "urabench/core/param_range.hpp"
+#include "urabench/planners/params.hpp"
 #include "urabench/planners/planner.hpp"
 #include "urabench/planners/search/ara_star.hpp"
 #include "urabench/planners/search/ara_workspace.hpp"
@@ -37,8 +39,25 @@ struct UraStarParams {
   // of several equally cheap paths is returned; the cost is the same.
   bool authors_ties = false;
 
-  nlohmann::json to_json() const;
-  // Applies overrides (keys as the fields) on top of *this; throws core::InputError.
+  // Every parameter, declared once (planners/params.hpp). Ranges: weights >= 0 keep step costs
+  // non-negative; 1e9 keeps eps * h and the costs far from overflow; the pass count is bounded
+  // in `with` (check_ara_passes).
+  template <class V>
+  void fields(V& v) {
+    v.param("alpha", alpha, core::closed(-1e9, 1e9), "weight of M(s) in the heuristic d(s, goal) - alpha * M(s)");
+    v.param("epsilon0", epsilon0, core::closed(1.0, 1e9), "inflation eps of the first ARA* pass");
+    v.param("epsilon_step", epsilon_step, core::above(0.0, 1e9), "decrease of eps per pass (the last runs at 1)");
+    v.param("w_p", w_p, core::closed(0.0, 1e9), "weight of the traversability cost 1 - M(s')");
+    v.param("w_d", w_d, core::closed(0.0, 1e9), "weight of the step length (0: the paper's cost)");
+    v.param("time_budget_s", time_budget_s, core::closed(0.0, 1e9),
+            "stop after the pass in which this many seconds ran out (0: every pass)");
+    v.choice("count_expanded", count_heap_pops, {{"states", false}, {"heap_pops", true}},
+             "expansions counted as states expanded or as heap pops (the authors' heapq)");
+    v.choice("tie_breaking", authors_ties, {{"h", false}, {"authors", true}},
+             "among equal f: the smaller h, or the authors' smaller x then y");
+  }
+  nlohmann::json to_json() const { return write_params(*this); }
+  // Applies overrides (keys as in fields) on top of *this; throws core::InputError.
   UraStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
   // eps of each pass: epsilon0 - k * epsilon_step while above 1 (EpsilonDecrement::from_start),
   // then exactly 1.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "urabench/replanning/dstar_lite_core.hpp"
+#include "urabench/replanning/param_fields.hpp"
 #include "urabench/replanning/replanner.hpp"
 
 namespace urabench::replanning {
@@ -24,10 +25,23 @@ struct DStarLiteParams {
   // neighbour order, DStarLiteCore::set_authors_move_order).
   bool authors_ties = false;
 
-  nlohmann::json to_json() const;
-  // Keys: belief, belief_threshold, heuristic, check_invariants, diagonal_cost, rhs_after_obstacle,
-  // tie_breaking.
-  DStarLiteParams with(const nlohmann::json& overrides, const std::string& planner) const;
+  // Every parameter, declared once (planners/params.hpp).
+  template <class V>
+  void fields(V& v) {
+    belief_fields(v, belief);
+    heuristic_field(v, heuristic);
+    v.param("check_invariants", check_invariants, "debug: verify D* Lite's invariants after every search (slow)");
+    // sqrt(2) is a diagonal's length; the authors' D* Lite used 2 and their RRA* 1.
+    v.param("diagonal_cost", diagonal_cost, core::closed(1.0, 2.0), "a diagonal move's cost (the authors': 2)");
+    v.choice("rhs_after_obstacle", rhs_infinite_after_obstacle, {{"best_successor", false}, {"infinity", true}},
+             "rhs of a cell next to a new obstacle: D* Lite's, or the authors' infinity");
+    v.choice("tie_breaking", authors_ties, {{"urabench", false}, {"authors", true}},
+             "ties between equally cheap moves: ours, or the authors' neighbour order");
+  }
+  nlohmann::json to_json() const { return planners::write_params(*this); }
+  DStarLiteParams with(const nlohmann::json& overrides, const std::string& planner) const {
+    return planners::read_params(*this, overrides, planner);
+  }
 };
 
 class DStarLite final : public Replanner {

@@ -1,6 +1,7 @@
 #pragma once
 // Replanners are created by name (rrastar, dstarlite, urdstar) with JSON parameter overrides,
-// like the static planners in planners/registry.hpp.
+// like the static planners in planners/registry.hpp; both are entries of one catalogue
+// (planners/catalogue.hpp), to which this library adds its replanners.
 #include <memory>
 #include <string>
 #include <string_view>
@@ -8,9 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "urabench/planners/catalogue.hpp"
 #include "urabench/replanning/replanner.hpp"
 
 namespace urabench::replanning {
+
+// The whole catalogue: planners::catalogue() with this library's replanners added (on the first
+// call). What `urabench planners` lists.
+const planners::Catalogue& catalogue();
 
 // Throws core::InputError for an unknown name (listing the known ones) or bad parameters.
 std::unique_ptr<Replanner> make_replanner(std::string_view name,

@@ -12,16 +12,14 @@
 #include <nlohmann/json.hpp>
 
 #include "urabench/core/cell.hpp"
+#include "urabench/planners/planner.hpp"
 #include "urabench/replanning/belief.hpp"
 
 namespace urabench::replanning {
 
-class Replanner {
+// A planner of the catalogue (planners/catalogue.hpp): name() and parameters() from PlannerBase.
+class Replanner : public planners::PlannerBase {
  public:
-  virtual ~Replanner() = default;
-  virtual std::string_view name() const = 0;
-  // The parameters in effect, as recorded with every result.
-  virtual nlohmann::json parameters() const = 0;
   // How the robot's belief starts for this replanner (a parameter with the authors' default).
   virtual BeliefSpec belief_spec() const = 0;
 

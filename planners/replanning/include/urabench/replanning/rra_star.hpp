@@ -13,6 +13,7 @@
 #include "urabench/planners/search/grid_workspace.hpp"
 #include "urabench/planners/search/open_list.hpp"
 #include "urabench/replanning/edge_costs.hpp"
+#include "urabench/replanning/param_fields.hpp"
 #include "urabench/replanning/replan_heuristic.hpp"
 #include "urabench/replanning/replanner.hpp"
 #include "urabench/replanning/search_tree.hpp"
@@ -40,9 +41,23 @@ struct RraStarParams {
   // "authors" (RRA.py's heapq entries (f, (x, y)): the smaller x, then the smaller y).
   bool authors_ties = false;
 
-  nlohmann::json to_json() const;
-  // Keys: belief, belief_threshold, heuristic, diagonal_cost, repair, better_parent, tie_breaking.
-  RraStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
+  // Every parameter, declared once (planners/params.hpp).
+  template <class V>
+  void fields(V& v) {
+    belief_fields(v, belief);
+    heuristic_field(v, heuristic);
+    v.param("diagonal_cost", diagonal_cost, core::closed(1.0, 2.0), "a diagonal move's cost (the authors': 1)");
+    v.choice("repair", repair_when_next_blocked, {{"on_change", false}, {"next_blocked", true}},
+             "repair the tree on every sensed change, or (the authors') when the next cell is blocked");
+    v.choice("better_parent", f_only_better_parent, {{"g_and_parent", false}, {"f_only", true}},
+             "a better parent updates g and the parent, or (the authors') only f");
+    v.choice("tie_breaking", authors_ties, {{"h", false}, {"authors", true}},
+             "among equal f: the smaller h, or the authors' smaller x then y");
+  }
+  nlohmann::json to_json() const { return planners::write_params(*this); }
+  RraStarParams with(const nlohmann::json& overrides, const std::string& planner) const {
+    return planners::read_params(*this, overrides, planner);
+  }
 };
 
 class RraStar final : public Replanner {

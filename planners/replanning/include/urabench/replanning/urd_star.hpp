@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "urabench/replanning/dstar_lite_core.hpp"
+#include "urabench/replanning/param_fields.hpp"
 #include "urabench/replanning/replanner.hpp"
 #include "urabench/replanning/ura_tree.hpp"
 
@@ -70,9 +71,48 @@ struct UrdStarParams {
   bool bounded_reexpansion = true;
   bool check_invariants = false;  // debug: D* Lite invariants after every search (keys only when consistent)
 
-  nlohmann::json to_json() const;
-  // Keys: the field names above, with the tree's as alpha, epsilon0, epsilon_step, and the
-  // string-valued switches under the names in their comments.
+  // Every parameter, declared once (planners/params.hpp): the tree's as alpha, epsilon0,
+  // epsilon_step, tree_passes, tree_cells, tree_step_cost. Ranges as URA*'s; positive step terms
+  // keep every move's cost positive, which D* Lite needs.
+  template <class V>
+  void fields(V& v) {
+    belief_fields(v, belief);
+    v.param("alpha", tree.alpha, core::closed(-1e9, 1e9), "the tree's URA* alpha: weight of M(s) in its heuristic");
+    v.param("epsilon0", tree.epsilon0, core::closed(1.0, 1e9), "the tree's first ARA* inflation");
+    v.param("epsilon_step", tree.epsilon_step, core::above(0.0, 1e9), "the tree's decrease of eps per pass");
+    v.param("straight_step", straight_step, core::above(0.0, 1e9), "step term of a straight move");
+    v.param("diagonal_step", diagonal_step, core::above(0.0, 1e9), "step term of a diagonal move");
+    heuristic_field(v, heuristic);
+    v.param("u_offset", u_offset, core::above(0.0, 1e9), "offset of u(s) (heuristic = authors only)");
+    v.param("gamma0", gamma0, core::closed(0.0, 1e9), "initial gamma of the URD* heuristic");
+    v.param("gamma_period", gamma_period, "gamma changes every this many replans (0: never)");
+    v.param("gamma_divisor", gamma_divisor, core::above(0.0, 1e9), "gamma is divided by this after a reset");
+    v.param("gamma_increment", gamma_increment, core::closed(-1e9, 1e9), "else gamma grows by this");
+    v.param("stall_steps", stall_steps, "reset the tree after this many moves without a new cell (0: never)");
+    v.param("detect_oscillation", detect_oscillation, "reset the tree on an A-B-A-B oscillation");
+    v.param("bounded_reexpansion", bounded_reexpansion, "AD*'s CLOSED / INCONS rule (false: plain D* Lite)");
+    v.param("check_invariants", check_invariants, "debug: D* Lite's invariants after every search (slow)");
+    v.choice("heuristic_origin", heuristic_from_start, {{"robot", false}, {"start", true}},
+             "h and u(s) from the robot's cell, or (the authors') from the start / last reset");
+    v.choice("rhs_after_obstacle", rhs_infinite_after_obstacle, {{"best_successor", false}, {"infinity", true}},
+             "rhs next to a new obstacle: D* Lite's, or the authors' infinity");
+    v.choice("tie_breaking", authors_ties, {{"urabench", false}, {"authors", true}},
+             "ties between equally cheap moves: ours, or the authors' neighbour order");
+    v.choice("reset_rule", authors_reset_rule, {{"urabench", false}, {"authors", true}},
+             "when the tree is reset: stalls and oscillations, or URD.py's two-step counter");
+    v.choice("tree_seed", tree_as_built, {{"repaired", false}, {"as_built", true}},
+             "D* Lite starts from the tree made consistent, or (URD.py) as built");
+    v.choice("repair_costs", repair_step_costs, {{"belief", false}, {"steps", true}},
+             "repairs cost moves by the belief, or (URD.py) by steps only (needs straight_step = 1)");
+    v.choice("tree_passes", tree.epsilon_in_priority, {{"ara", true}, {"authors", false}},
+             "the tree's passes as ARA*, or the authors' single pass without eps in the key");
+    v.choice("tree_cells", tree.expanded_only, {{"expanded", true}, {"reached", false}},
+             "the tree keeps expanded cells, or every cell reached");
+    v.choice("tree_step_cost", tree.charge_reached_cell, {{"entered_cell", false}, {"reached_cell", true}},
+             "a tree move costs the cell entered, or the cell reached (the authors')");
+  }
+  nlohmann::json to_json() const { return planners::write_params(*this); }
+  // Applies overrides on top of *this; throws core::InputError.
   UrdStarParams with(const nlohmann::json& overrides, const std::string& planner) const;
 };
 
