@@ -4,11 +4,13 @@
 // refuses values outside of.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.hpp"
+#include "urabench/core/error.hpp"
 #include "urabench/planners/registry.hpp"
 #include "urabench/planners/urastar.hpp"
 #include "urabench/replanning/registry.hpp"
@@ -67,6 +69,39 @@ TEST(PlannersCommand, DefaultsAreThePlannersOwnAndEveryListedKeyIsAccepted) {
       }
     }
   }
+}
+
+// Each parameter comes from its fields() declaration: a doc for every one, and for a named choice
+// its accepted names, each of which the planner accepts while a name not listed is refused.
+TEST(PlannersCommand, EveryParameterHasADocAndChoicesListTheirNames) {
+  const nlohmann::json all = catalogue();
+  std::size_t choices = 0;
+  for (const auto& p : all) {
+    const std::string name = p.at("name");
+    for (const auto& q : p.at("parameters")) {
+      EXPECT_FALSE(q.at("doc").get<std::string>().empty()) << name << "." << q.at("name");
+      if (!q.contains("values")) continue;
+      ++choices;
+      const std::string key = q.at("name");
+      EXPECT_FALSE(q.contains("range")) << name << "." << key;
+      const auto build = [&](const nlohmann::json& value) {
+        const nlohmann::json one{{key, value}};
+        if (p.at("kind") == "static") {
+          (void)urabench::planners::make_static_planner(name, one);
+        } else {
+          (void)urabench::replanning::make_replanner(name, one);
+        }
+      };
+      for (const auto& v : q.at("values")) EXPECT_NO_THROW(build(v)) << name << "." << key << " = " << v;
+      EXPECT_THROW(build("not-a-listed-value"), urabench::core::InputError) << name << "." << key;
+    }
+  }
+  EXPECT_GT(choices, 10u);
+  std::map<std::string, nlohmann::json> ura;
+  for (const auto& q : entry(all, "urastar").at("parameters")) ura[q.at("name")] = q;
+  ASSERT_TRUE(ura.contains("tie_breaking"));
+  EXPECT_EQ(ura["tie_breaking"].at("values"), (nlohmann::json{"h", "authors"}));
+  EXPECT_EQ(ura["tie_breaking"].at("default"), "h");
 }
 
 TEST(PlannersCommand, TextListsNamesParametersAndRanges) {

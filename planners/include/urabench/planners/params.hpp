@@ -1,6 +1,7 @@
 #pragma once
-// Reads planner parameter overrides from JSON (the config file or the command line), refusing
-// unknown keys and wrong types with a message that names the planner and the key.
+// Planner parameters: each declared once in its params struct's fields() (below), and read from
+// JSON overrides (the config file or the command line) by ParamReader, refusing unknown keys and
+// wrong types with a message that names the planner and the key.
 #include <functional>
 #include <memory>
 #include <stdexcept>
