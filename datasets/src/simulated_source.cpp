@@ -42,8 +42,12 @@ bool for_disc(const core::BinaryGrid& g, core::Cell c, double r, Visit&& visit) 
 
 // Moves `target` cells of class `from_truth` to the other predicted class, in random discs
 // centred on cells of that class (missed road segments, or false-positive blobs).
+// When `depth` is given, each disc's cells get one factor drawn from U(1 - shallow, 1) by
+// `depth_rng` (a stream of its own, so the discs are the same with or without it).
 void flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, const std::vector<std::size_t>& centres,
-                std::size_t target, double radius, std::uint8_t from_truth, SplitMix64& rng) {
+                std::size_t target, double radius, std::uint8_t from_truth, SplitMix64& rng,
+                double radius_spread, std::vector<float>* depth = nullptr, double shallow = 0.0,
+                SplitMix64* depth_rng = nullptr) {
   if (centres.empty()) return;
   const std::uint8_t correct = from_truth;  // a cell still predicted as its true class
   std::size_t flipped = 0;
@@ -53,9 +57,12 @@ void flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, 
       ++stall;
       continue;
     }
-    for_disc(truth, truth.cell(centre), radius * rng.uniform(0.5, 1.5), [&](std::size_t i) {
+    const float factor = depth ? static_cast<float>(std::max(0.1, depth_rng->uniform(1.0 - shallow, 1.0))) : 1.0f;
+    const double scale = radius_spread > 0.0 ? std::exp(radius_spread * rng.normal()) : rng.uniform(0.5, 1.5);
+    for_disc(truth, truth.cell(centre), std::min(radius * scale, 200.0), [&](std::size_t i) {
       if (truth.at(i) == from_truth && pred[i] == correct) {
         pred[i] = static_cast<std::uint8_t>(1 - correct);
+        if (depth) (*depth)[i] = factor;
         ++flipped;
       }
       return flipped < target;
@@ -98,8 +105,9 @@ std::size_t false_positives_for(double target, double tp, double fn, double back
 
 // Probability from the predicted classes: 0.5 +- confidence, ramping over `blur` cells from each
 // predicted edge, plus the noise field.
+// `depth`: per cell, the factor of `confidence` (1 but in shallow missed discs).
 core::ProbabilityGrid soften(const std::vector<std::uint8_t>& pred, int w, int h, const PerceptionErrorModel& m,
-                             const cv::Mat& noise) {
+                             const cv::Mat& noise, const std::vector<float>& depth) {
   cv::Mat inside(h, w, CV_8U), outside(h, w, CV_8U);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -117,7 +125,10 @@ core::ProbabilityGrid soften(const std::vector<std::uint8_t>& pred, int w, int h
     for (int x = 0; x < w; ++x) {
       const bool p = inside.at<std::uint8_t>(y, x) != 0;
       const double d = p ? d_in.at<float>(y, x) : d_out.at<float>(y, x);
-      const double signed_conf = (p ? 1.0 : -1.0) * m.confidence * std::min(1.0, d / blur);
+      const double confidence = p && m.positive_confidence > 0.0
+                                    ? m.positive_confidence
+                                    : m.confidence * depth[static_cast<std::size_t>(y) * w + x];
+      const double signed_conf = (p ? 1.0 : -1.0) * confidence * std::min(1.0, d / blur);
       const double v = 0.5 + signed_conf + noise.at<float>(y, x);
       out[{x, y}] = static_cast<float>(std::clamp(v, 0.0, 1.0));
     }
@@ -140,12 +151,39 @@ cv::Mat noise_field(int w, int h, const PerceptionErrorModel& m, SplitMix64& rng
 
 }  // namespace
 
+PerceptionErrorModel cpu_ensemble_perception() {
+  PerceptionErrorModel m;
+  // Searched by hand over ~30 settings with `urabench maps results/mrd-model --source ...`
+  // (docs/segmentation.md, "The simulated source calibrated").
+  m.recall = 0.67;  // the per-image spread lifts the mean recall to ~0.72
+  m.recall_spread = 0.3;
+  m.iou = 0.654;
+  m.thin_fraction = 0.0;
+  m.miss_radius = 2.0;
+  m.false_radius = 1.1;
+  m.radius_spread = 1.0;
+  m.shallow_misses = 1.8;
+  m.confidence = 0.48;
+  m.positive_confidence = 0.32;
+  m.boundary_blur = 1.0;
+  m.noise = 0.02;
+  return m;
+}
+
 PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   const std::string what = "probability source 'simulated'";
-  detail::require_known_keys(config, {"recall", "recall_spread", "iou", "thin_fraction", "miss_radius", "false_radius", "boundary_blur", "confidence",
+  detail::require_known_keys(config, {"preset", "recall", "recall_spread", "iou", "thin_fraction", "miss_radius", "false_radius", "shallow_misses", "radius_spread", "boundary_blur", "confidence", "positive_confidence",
                                       "noise", "noise_scale", "calibration_passes"},
                              what);
   PerceptionErrorModel m;
+  if (config.contains("preset")) {
+    const auto& preset = config.at("preset");
+    if (preset == "cpu-ensemble") {
+      m = cpu_ensemble_perception();
+    } else if (preset != "paper") {
+      throw core::InputError(fmt::format("{}: unknown preset {} (expected \"paper\" or \"cpu-ensemble\")", what, preset.dump()));
+    }
+  }
   // Radii and scales in cells; calibration_passes bounds a loop over the whole image.
   detail::read_number(config, "recall", m.recall, core::closed(0.0, 1.0), what);
   detail::read_number(config, "recall_spread", m.recall_spread, core::closed(0.0, 1.0), what);
@@ -153,8 +191,11 @@ PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   detail::read_number(config, "thin_fraction", m.thin_fraction, core::closed(0.0, 1.0), what);
   detail::read_number(config, "miss_radius", m.miss_radius, core::above(0.0, 1000.0), what);
   detail::read_number(config, "false_radius", m.false_radius, core::above(0.0, 1000.0), what);
+  detail::read_number(config, "shallow_misses", m.shallow_misses, core::closed(0.0, 2.0), what);
+  detail::read_number(config, "radius_spread", m.radius_spread, core::closed(0.0, 3.0), what);
   detail::read_number(config, "boundary_blur", m.boundary_blur, core::closed(0.0, 1000.0), what);
   detail::read_number(config, "confidence", m.confidence, core::above(0.0, 0.5), what);
+  detail::read_number(config, "positive_confidence", m.positive_confidence, core::closed(0.0, 0.5), what);
   detail::read_number(config, "noise", m.noise, core::closed(0.0, 1.0), what);
   detail::read_number(config, "noise_scale", m.noise_scale, core::closed(0.0, 1000.0), what);
   detail::read_number(config, "calibration_passes", m.calibration_passes, core::closed(0, 20), what);
@@ -169,6 +210,9 @@ nlohmann::json to_json(const PerceptionErrorModel& m) {
           {"calibration_passes", m.calibration_passes}};
   // Only when used, so that the identity of experiments without it stays as it was.
   if (m.recall_spread > 0.0) j["recall_spread"] = m.recall_spread;
+  if (m.shallow_misses > 0.0) j["shallow_misses"] = m.shallow_misses;
+  if (m.radius_spread > 0.0) j["radius_spread"] = m.radius_spread;
+  if (m.positive_confidence > 0.0) j["positive_confidence"] = m.positive_confidence;
   return j;
 }
 
@@ -211,17 +255,20 @@ core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const P
     // The same streams every pass: a pass differs from the last only by its amounts.
     SplitMix64 miss_rng(detail::mix_seed(seed, 1)), false_rng(detail::mix_seed(seed, 2)),
         thin_rng(detail::mix_seed(seed, 4));
+    SplitMix64 depth_rng(detail::mix_seed(seed, 6));
     std::vector<std::uint8_t> pred(truth.values().begin(), truth.values().end());
+    std::vector<float> depth(truth.size(), 1.0f);
     const auto missed = static_cast<std::size_t>(std::lround((1.0 - recall) * positives));
     const auto thinned = static_cast<std::size_t>(std::lround(model.thin_fraction * static_cast<double>(missed)));
-    flip_discs(pred, truth, traversable, missed - thinned, model.miss_radius, 1, miss_rng);
+    flip_discs(pred, truth, traversable, missed - thinned, model.miss_radius, 1, miss_rng, model.radius_spread,
+               model.shallow_misses > 0.0 ? &depth : nullptr, model.shallow_misses, &depth_rng);
     thin_edges(pred, truth, thinned, thin_rng);
     if (!traversable.empty()) {
       const double tp = positives - static_cast<double>(missed);
       const std::size_t fp = false_positives_for(iou, tp, static_cast<double>(missed), static_cast<double>(background.size()));
-      flip_discs(pred, truth, background, fp, model.false_radius, 0, false_rng);
+      flip_discs(pred, truth, background, fp, model.false_radius, 0, false_rng, model.radius_spread);
     }
-    out = soften(pred, w, h, model, noise);
+    out = soften(pred, w, h, model, noise, depth);
     if (pass == model.calibration_passes || traversable.empty()) break;
     const SegmentationScore s = score_prediction(out, truth);
     recall = std::clamp(recall + (target_recall - s.recall), 0.0, 1.0);

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <future>
 #include <opencv2/imgproc.hpp>
 
@@ -119,6 +121,92 @@ TEST(SimulatedSource, ConfigIsValidated) {
               HasSubstr("'recall' must be in [0, 1]"));
   EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"noise", "x"}}); }),
               HasSubstr("'noise' expected a number"));
+}
+
+// The options that the cpu-ensemble preset adds (all off in the paper preset).
+TEST(SimulatedSource, RecallSpreadGivesEachImageItsOwnRecall) {
+  const auto truth = ds::load_ground_truth(ds::list_synthetic(1).front(), 300, 300);
+  ds::PerceptionErrorModel m;
+  m.recall = 0.6;
+  m.recall_spread = 0.15;
+  double sum = 0, sum2 = 0;
+  const int n = 24;
+  for (int seed = 0; seed < n; ++seed) {
+    const double r = ds::score_prediction(ds::simulate_perception(truth, m, seed), truth).recall;
+    sum += r, sum2 += r * r;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, 0.6, 0.07);
+  EXPECT_GT(sd, 0.08);  // without the spread every seed lands within a few points of 0.6
+  EXPECT_LT(sd, 0.25);
+  m.recall_spread = 0;
+  for (int seed = 0; seed < 4; ++seed) {
+    EXPECT_NEAR(ds::score_prediction(ds::simulate_perception(truth, m, seed), truth).recall, 0.6, 0.04);
+  }
+}
+
+TEST(SimulatedSource, ShallowMissesLieBetweenTheThresholdsAndPositiveConfidenceSetsRoadsM) {
+  const auto truth = ds::load_ground_truth(ds::list_synthetic(1).front(), 300, 300);
+  const auto missed_between = [&](const urabench::core::ProbabilityGrid& p) {
+    std::size_t missed = 0, between = 0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (truth.at(i) && p.at(i) < 0.5f) ++missed, between += p.at(i) >= 0.3f;
+    }
+    return static_cast<double>(between) / static_cast<double>(std::max<std::size_t>(1, missed));
+  };
+  ds::PerceptionErrorModel deep, shallow;
+  deep.noise = shallow.noise = 0;
+  shallow.shallow_misses = 1.5;
+  shallow.positive_confidence = 0.3;
+  const auto pd = ds::simulate_perception(truth, deep, 4), ps = ds::simulate_perception(truth, shallow, 4);
+  EXPECT_LT(missed_between(pd), 0.25);  // only the blurred edges of deep misses
+  EXPECT_GT(missed_between(ps), 0.4);
+  EXPECT_NEAR(ds::score_prediction(ps, truth).recall, shallow.recall, 0.05);  // the targets still hold
+  float top = 0;
+  for (float v : ps.values()) top = std::max(top, v);
+  EXPECT_NEAR(top, 0.8f, 1e-6);  // 0.5 + positive_confidence, no noise
+}
+
+TEST(SimulatedSource, RadiusSpreadMakesMostBlobsSmallAndSomeLarge) {
+  const auto truth = ds::load_ground_truth(ds::list_synthetic(1).front(), 400, 400);
+  const auto blob_sizes = [&](const urabench::core::ProbabilityGrid& p) {
+    cv::Mat fp(p.height(), p.width(), CV_8U), labels, stats, centroids;
+    for (int y = 0; y < p.height(); ++y) {
+      for (int x = 0; x < p.width(); ++x) fp.at<std::uint8_t>(y, x) = p[{x, y}] >= 0.5f && !truth[{x, y}];
+    }
+    const int n = cv::connectedComponentsWithStats(fp, labels, stats, centroids, 8);
+    std::vector<int> sizes;
+    for (int i = 1; i < n; ++i) sizes.push_back(stats.at<int>(i, cv::CC_STAT_AREA));
+    std::sort(sizes.begin(), sizes.end());
+    return sizes;
+  };
+  ds::PerceptionErrorModel uniform, spread;
+  uniform.noise = spread.noise = 0;
+  uniform.false_radius = spread.false_radius = 3;
+  spread.radius_spread = 1.0;
+  const auto u = blob_sizes(ds::simulate_perception(truth, uniform, 2));
+  const auto s = blob_sizes(ds::simulate_perception(truth, spread, 2));
+  ASSERT_GT(u.size(), 5u);
+  ASSERT_GT(s.size(), 5u);
+  const auto ratio = [](const std::vector<int>& v) { return double(v[v.size() * 9 / 10]) / double(v[v.size() / 2]); };
+  EXPECT_GT(ratio(s), ratio(u));  // a heavier tail relative to the median
+  EXPECT_GT(ratio(s), 3.0);
+}
+
+TEST(SimulatedSource, PresetsStartTheOverrides) {
+  const auto paper = ds::make_probability_source({{"type", "simulated"}, {"preset", "paper"}})->parameters();
+  EXPECT_EQ(paper, ds::make_probability_source({{"type", "simulated"}})->parameters());
+  EXPECT_EQ(paper, ds::to_json(ds::PerceptionErrorModel{}));
+  const auto cpu = ds::make_probability_source({{"type", "simulated"}, {"preset", "cpu-ensemble"}})->parameters();
+  EXPECT_EQ(cpu, ds::to_json(ds::cpu_ensemble_perception()));
+  EXPECT_NE(cpu, paper);
+  EXPECT_GT(ds::cpu_ensemble_perception().recall_spread, 0.0);
+  const auto tuned =
+      ds::make_probability_source({{"type", "simulated"}, {"preset", "cpu-ensemble"}, {"recall", 0.9}})->parameters();
+  EXPECT_EQ(tuned["recall"], 0.9);
+  EXPECT_EQ(tuned["miss_radius"], cpu["miss_radius"]);
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"preset", "gpu"}}); }),
+              HasSubstr("unknown preset \"gpu\""));
 }
 
 TEST(FilesSource, NpyAndPngMapsRoundTrip) {

@@ -30,14 +30,34 @@ struct PerceptionErrorModel {
   double thin_fraction = 0.0;   // share of the missed cells taken from road edges rather than discs
   double miss_radius = 10.0;    // mean radius (cells) of a missed disc
   double false_radius = 6.0;    // mean radius (cells) of a false-positive disc
+  // Missed discs are shallow as often as deep: each one's |M - 0.5| is `confidence` times a factor
+  // drawn from U(1 - shallow_misses, 1), at least 0.1, so with 1 many misses lie between 0.3 and
+  // 0.5 (a network that is unsure, not wrong; A** at 0.3 recovers them), and above 1 a share of
+  // them lies just below 0.5. 0: every miss as deep as the rest.
+  double shallow_misses = 0.0;
+  // 0: disc radii are the mean radius times U(0.5, 1.5). Above 0: times a log-normal factor of
+  // this sigma (median 1), so that most blobs and gaps are small and a few are large, as a
+  // network's are.
+  double radius_spread = 0.0;
   double boundary_blur = 3.0;   // cells over which confidence ramps up from a predicted edge
   double confidence = 0.4;      // |M - 0.5| away from edges
+  // Above 0: |M - 0.5| of the cells predicted traversable instead (a network is surer of what is
+  // not a road than of what is); 0: `confidence` for both classes.
+  double positive_confidence = 0.0;
   double noise = 0.08;          // standard deviation of the added noise
   double noise_scale = 3.0;     // correlation length of the noise (Gaussian sigma, cells)
   int calibration_passes = 3;   // fixed-point corrections of the targets
 };
 
+// The preset "cpu-ensemble": the parameters at which the simulated maps of the authors' 49 MRD
+// problems reproduce the statistics of urabench's CPU-trained ensemble's maps of them (recall,
+// IoU, connectivity at 0.5 and 0.3, gaps, false-positive blobs, mean M on and off roads;
+// results/simulated-calibration.md, scripts/simulated-calibration.sh).
+PerceptionErrorModel cpu_ensemble_perception();
+
 // Reads overrides (keys as the field names) and validates ranges; throws core::InputError.
+// `preset` picks the values the overrides start from: "paper" (the defaults above: the paper's
+// Table I targets) or "cpu-ensemble" (cpu_ensemble_perception()).
 PerceptionErrorModel perception_model_from_json(const nlohmann::json& config);
 nlohmann::json to_json(const PerceptionErrorModel& model);
 
