@@ -55,7 +55,9 @@ inline ProblemSet load_problem_set(const std::string& set, std::size_t count) {
   out.name = mrd ? "mrd" : "synthetic";
   const auto file = problems_dir / (mrd ? "mrd-test-authors.csv" : "synthetic-test.csv");
   const auto listing = ds::list_split(out.name, "test", root.value_or(std::filesystem::path{}));
-  const auto source = ds::make_probability_source({{"type", "simulated"}});
+  // The paper preset, pinned: the benchmark's fixed problems keep the maps (and the perf gate its
+  // counters) that they had before the source's default became the cpu-ensemble preset.
+  const auto source = ds::make_probability_source({{"type", "simulated"}, {"preset", "paper"}});
   std::vector<ds::Problem> chosen;
   for (const ds::Problem& p : ds::read_problems_csv(file)) {
     if (chosen.size() >= count) break;

@@ -154,7 +154,7 @@ cv::Mat noise_field(int w, int h, const PerceptionErrorModel& m, SplitMix64& rng
 PerceptionErrorModel cpu_ensemble_perception() {
   PerceptionErrorModel m;
   // Searched by hand over ~30 settings with `urabench maps results/mrd-model --source ...`
-  // (docs/segmentation.md, "The simulated source calibrated").
+  // (docs/datasets.md, "Presets"; results/simulated-calibration.md).
   m.recall = 0.67;  // the per-image spread lifts the mean recall to ~0.72
   m.recall_spread = 0.3;
   m.iou = 0.654;
@@ -175,13 +175,13 @@ PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   detail::require_known_keys(config, {"preset", "recall", "recall_spread", "iou", "thin_fraction", "miss_radius", "false_radius", "shallow_misses", "radius_spread", "boundary_blur", "confidence", "positive_confidence",
                                       "noise", "noise_scale", "calibration_passes"},
                              what);
-  PerceptionErrorModel m;
+  PerceptionErrorModel m = cpu_ensemble_perception();
   if (config.contains("preset")) {
     const auto& preset = config.at("preset");
-    if (preset == "cpu-ensemble") {
-      m = cpu_ensemble_perception();
-    } else if (preset != "paper") {
-      throw core::InputError(fmt::format("{}: unknown preset {} (expected \"paper\" or \"cpu-ensemble\")", what, preset.dump()));
+    if (preset == "paper") {
+      m = PerceptionErrorModel{};
+    } else if (preset != "cpu-ensemble") {
+      throw core::InputError(fmt::format("{}: unknown preset {} (expected \"cpu-ensemble\" or \"paper\")", what, preset.dump()));
     }
   }
   // Radii and scales in cells; calibration_passes bounds a loop over the whole image.

@@ -102,7 +102,7 @@ TEST(SimulatedSource, DeterministicInRangeAndThreadSafe) {
   EXPECT_EQ(a, ds::simulate_perception(truth, m, 42));
   EXPECT_NE(a, ds::simulate_perception(truth, m, 43));
   for (float v : a.values()) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
-  const auto source = ds::make_probability_source({{"type", "simulated"}});
+  const auto source = ds::make_probability_source({{"type", "simulated"}, {"preset", "paper"}});
   const auto record = ds::list_synthetic(3)[2];
   const auto reference = source->load(record, 300, 300, 42);
   EXPECT_EQ(reference.probability, a);
@@ -195,9 +195,9 @@ TEST(SimulatedSource, RadiusSpreadMakesMostBlobsSmallAndSomeLarge) {
 
 TEST(SimulatedSource, PresetsStartTheOverrides) {
   const auto paper = ds::make_probability_source({{"type", "simulated"}, {"preset", "paper"}})->parameters();
-  EXPECT_EQ(paper, ds::make_probability_source({{"type", "simulated"}})->parameters());
   EXPECT_EQ(paper, ds::to_json(ds::PerceptionErrorModel{}));
   const auto cpu = ds::make_probability_source({{"type", "simulated"}, {"preset", "cpu-ensemble"}})->parameters();
+  EXPECT_EQ(cpu, ds::make_probability_source({{"type", "simulated"}})->parameters());  // the default
   EXPECT_EQ(cpu, ds::to_json(ds::cpu_ensemble_perception()));
   EXPECT_NE(cpu, paper);
   EXPECT_GT(ds::cpu_ensemble_perception().recall_spread, 0.0);

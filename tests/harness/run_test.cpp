@@ -189,7 +189,9 @@ TEST_F(RunCommand, BadImagesAreRecordedAsErrorsAndTheRunGoesOn) {
   csv << "dataset,split,image,problem,start_x,start_y,goal_x,goal_y,grid_width,grid_height,snap_distance\n";
   for (const char* stem : {"good", "corrupt", "wide"}) csv << "bad-set,test," << stem << ",0,2,2,60,60,64,64,0\n";
   csv.close();
-  std::ofstream(dir_ / "bad.toml") << "grid = 64\n[[datasets]]\nname = \"bad-set\"\nproblems = \""
+  // The paper preset: its one cut of this 64x64 all-road map leaves the good image's problem solvable.
+  std::ofstream(dir_ / "bad.toml") << "grid = 64\n[source]\ntype = \"simulated\"\npreset = \"paper\"\n"
+                                   << "[[datasets]]\nname = \"bad-set\"\nproblems = \""
                                    << (dir_ / "problems.csv").string() << "\"\n[[planners]]\nname = \"astar\"\n";
   const auto r = run_urabench("run --quiet --data " + (dir_ / "data").string() + " --config " +
                               (dir_ / "bad.toml").string() + " --out " + (dir_ / "bad").string());

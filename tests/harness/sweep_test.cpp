@@ -36,7 +36,8 @@ class Sweep : public ::testing::Test {
   // A small experiment on two synthetic scenes, one problem each, with `sweep` appended.
   Experiment experiment(const std::string& sweep) const {
     const fs::path file = dir_ / "sweep.toml";
-    std::ofstream(file) << "name = \"tiny\"\nseed = 3\ngrid = 200\n[source]\ntype = \"simulated\"\n"
+    // The paper preset: no per-image recall spread, so two images hit each point's targets.
+    std::ofstream(file) << "name = \"tiny\"\nseed = 3\ngrid = 200\n[source]\ntype = \"simulated\"\npreset = \"paper\"\n"
                         << "[[datasets]]\nname = \"synthetic\"\nsplit = \"test\"\nproblems = \""
                         << (kSource / "datasets/problems/synthetic-test.csv").string()
                         << "\"\nmax_images = 2\nmax_problems_per_image = 1\n"
@@ -156,7 +157,7 @@ TEST_F(Sweep, EachPointIsARunAndTheSummaryAgreesWithItsRecords) {
   EXPECT_NEAR(mean_by_dataset(mark_scores).front().iou_traversable, rows.at({1, "astar"})->maps.iou_traversable, 1e-9);
   // Another source's maps of the same run: point 1's source on point 2's images, problems and seed
   // gives point 1's own scores; every image's one problem is in its map structure.
-  const nlohmann::json point1_source = {{"type", "simulated"}, {"iou", 0.6}, {"recall", 0.3}};
+  const nlohmann::json point1_source = {{"type", "simulated"}, {"preset", "paper"}, {"iou", 0.6}, {"recall", 0.3}};
   const auto as_point1 = score_run_maps(dir_ / "out" / "points" / "02", point1_source, std::nullopt);
   const auto point1 = score_run_maps(dir_ / "out" / "points" / "01", std::nullopt);
   ASSERT_EQ(as_point1.size(), point1.size());

@@ -26,7 +26,7 @@ LinePlot sweep_plot(const std::string& title, const std::string& metric, const s
     ys.push_back(m.value);
   }
   if (!marks.empty()) {
-    plot.notes.push_back(fmt::format("lines: the sweep's maps; single markers, in each planner's colour: {} (IoU {:.2f})",
+    plot.notes.push_back(fmt::format("lines: the sweep's maps; lone dots: {} (IoU {:.2f})",
                                      mark_label, marks.front().iou));
   }
   plot.x = fit_axis("IoU of the traversable class in the planning map (threshold 0.5)", xs);

@@ -9,9 +9,12 @@
 //  4. noise: spatially correlated Gaussian noise, then clamping to [0, 1].
 // The amounts of 1 and 2 are solved per map so that, thresholded at 0.5, the recall of the
 // traversable class and the mean IoU hit the targets; a short fixed-point loop corrects for the
-// flips that 3-4 cause. Default targets: the paper's ensembles (Table I: recall 0.50-0.62, IoU
-// 61.9-74.5 %). The paper's IoU exceeds its recall, which is impossible for one class, so it is
-// read as the mean of the traversable and background IoUs.
+// flips that 3-4 cause. This struct's defaults are the preset "paper": the paper's ensembles
+// (Table I: recall 0.50-0.62, IoU 61.9-74.5 %; the paper's IoU exceeds its recall, which is
+// impossible for one class, so it is read as the mean of the traversable and background IoUs).
+// The source's default is the preset "cpu-ensemble" (cpu_ensemble_perception()): maps whose
+// connectivity, gaps and blobs are a real network's, which decide the planners' results more than
+// recall and IoU do (results/simulated-calibration.md).
 #include <cstdint>
 
 #include <nlohmann/json.hpp>
@@ -56,8 +59,8 @@ struct PerceptionErrorModel {
 PerceptionErrorModel cpu_ensemble_perception();
 
 // Reads overrides (keys as the field names) and validates ranges; throws core::InputError.
-// `preset` picks the values the overrides start from: "paper" (the defaults above: the paper's
-// Table I targets) or "cpu-ensemble" (cpu_ensemble_perception()).
+// `preset` picks the values the overrides start from: "cpu-ensemble" (the default:
+// cpu_ensemble_perception()) or "paper" (this struct's defaults: the paper's Table I targets).
 PerceptionErrorModel perception_model_from_json(const nlohmann::json& config);
 nlohmann::json to_json(const PerceptionErrorModel& model);
 

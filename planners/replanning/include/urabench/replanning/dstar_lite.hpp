@@ -42,6 +42,8 @@ struct DStarLiteParams {
              "rhs of a cell next to a new obstacle: D* Lite's, or the authors' infinity");
     v.choice("tie_breaking", authors_ties, {{"urabench", false}, {"authors", true}},
              "ties between equally cheap moves: ours, or the authors' neighbour order");
+    v.choice("queue_order", xy_queue_order, {{"cell_index", false}, {"xy", true}},
+             "equal keys leave the queue by cell index, or by (x, y) as the authors' heapq");
   }
   nlohmann::json to_json() const { return planners::write_params(*this); }
   DStarLiteParams with(const nlohmann::json& overrides, const std::string& planner) const {
