@@ -16,6 +16,7 @@
 #include "urabench/analysis/figures/bench_scaling.hpp"
 #include "urabench/analysis/figures/canvas.hpp"
 #include "urabench/analysis/figures/figure_layout.hpp"
+#include "urabench/analysis/figures/learning_curve.hpp"
 #include "urabench/analysis/figures/panels.hpp"
 #include "urabench/analysis/figures/plots.hpp"
 #include "urabench/analysis/figures/run_report.hpp"
@@ -97,6 +98,43 @@ TEST(Panels, GreyMapRunsFromBlackToWhiteAndTintTouchesOnlyItsCells) {
   cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
   EXPECT_EQ(cv::countNonZero(diff), 9);  // the 3 x 3 pixels of cell (3, 1)
   EXPECT_NE(panel.at<cv::Vec3b>(4, 10), before.at<cv::Vec3b>(4, 10));
+}
+
+TEST(LearningCurve, OneLinePerMemberInOrderWithIouInPercent) {
+  const std::vector<fig::LearningCurvePoint> points = {
+      {"unet", 1, 1.5, 0.10}, {"unet", 2, 1.2, 0.25}, {"deeplabv3plus", 1, 1.4, 0.05}};
+  const auto plots = fig::learning_curve_plots(points);
+  ASSERT_EQ(plots.size(), 2u);
+  ASSERT_EQ(plots[0].series.size(), 2u);
+  EXPECT_EQ(plots[0].series[0].label, "U-Net");
+  EXPECT_EQ(plots[0].series[1].label, "DeepLabV3+");
+  EXPECT_EQ(plots[0].series[0].x, (std::vector<double>{1, 2}));
+  EXPECT_EQ(plots[0].series[0].y, (std::vector<double>{1.5, 1.2}));
+  EXPECT_EQ(plots[1].series[0].y, (std::vector<double>{10, 25}));
+  EXPECT_EQ(plots[1].series[1].y, (std::vector<double>{5}));
+}
+
+TEST(LearningCurve, BadFilesAreNamedWithTheirLine) {
+  const fs::path f = fs::temp_directory_path() / ("urabench_lc_" + std::to_string(::getpid()) + ".csv");
+  const std::string header = "member,epoch,loss,val_dice_loss,val_iou,seconds,learning_rate\n";
+  for (const auto& [text, where] : {std::pair<std::string, std::string>{"epoch,loss\n", ":1:"},
+                                    {header + "unet,1,1.5,0.9\n", ":2: expected 7 fields"},
+                                    {header + "unet,1,1.5,0.9,0.1,2,3\nunet,two,1,1,1,1,1\n", ":3:"},
+                                    {header + "unet,1,1.5x,0.9,0.1,2,3\n", ":2:"}}) {
+    std::ofstream(f) << text;
+    try {
+      (void)fig::read_learning_curve_csv(f);
+      ADD_FAILURE() << text;
+    } catch (const urabench::core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
+  }
+  std::ofstream(f) << header << "unet,3,0.8,0.7,0.31,18,0.001\n";
+  const auto ok = fig::read_learning_curve_csv(f);
+  ASSERT_EQ(ok.size(), 1u);
+  EXPECT_EQ(ok[0].epoch, 3);
+  EXPECT_DOUBLE_EQ(ok[0].val_iou, 0.31);
+  fs::remove(f);
 }
 
 TEST(FigureLayout, SizeAndPanelPlacementFollowTheLayout) {
@@ -358,6 +396,23 @@ TEST_F(FiguresCommand, RunWithFiguresDrawsEveryPathOnItsCells) {
   std::ifstream svg_in(run / "figures/bench/scaling_time.svg");
   const std::string svg((std::istreambuf_iterator<char>(svg_in)), {});
   EXPECT_NE(svg.find("cells^1.00"), std::string::npos);  // 100x the cells, 100x the time
+
+  // A run that carries its models' learning curve shows it in the report; a broken one is named.
+  std::ofstream(run / "learning_curve.csv") << "member,epoch,loss,val_dice_loss,val_iou,seconds,learning_rate\n"
+                                               "unet,1,1.5,0.9,0.10,20,0.002\nunet,2,1.2,0.8,0.25,20,0.001\n"
+                                               "deeplabv3plus,1,1.4,0.95,0.05,60,0.002\n";
+  const auto lc = urabench::testing::run_urabench("figures " + run.string() + " --problems 0");
+  ASSERT_EQ(lc.status, 0) << lc.out;
+  EXPECT_TRUE(fs::exists(run / "figures/learning_curve_loss.png"));
+  EXPECT_TRUE(fs::exists(run / "figures/learning_curve_val_iou.svg"));
+  std::ifstream report_in(run / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(report_in)), {});
+  EXPECT_NE(report.find("figures/learning_curve_loss.png"), std::string::npos) << report;
+  std::ofstream(run / "learning_curve.csv") << "member,epoch,loss\nunet,1,x\n";
+  const auto broken = urabench::testing::run_urabench("figures " + run.string() + " --problems 0");
+  EXPECT_EQ(broken.status, 2) << broken.out;
+  EXPECT_NE(broken.out.find("learning_curve.csv:1"), std::string::npos) << broken.out;
+  fs::remove(run / "learning_curve.csv");
 
   const auto bad = urabench::testing::run_urabench("figures " + run.string() + " --pred unet");
   EXPECT_EQ(bad.status, 2) << bad.out;

@@ -18,6 +18,7 @@
 #include "urabench/analysis/figures/figure_layout.hpp"
 #include "urabench/analysis/figures/panels.hpp"
 #include "urabench/analysis/figures/plots.hpp"
+#include "urabench/analysis/figures/learning_curve.hpp"
 #include "urabench/analysis/figures/run_report.hpp"
 #include "urabench/analysis/record.hpp"
 #include "urabench/analysis/tables.hpp"
@@ -523,6 +524,19 @@ void write_image_figures(Context& c) {
   }
 }
 
+// Loss and validation IoU per epoch of the ensemble's members, when the run directory carries the
+// learning_curve.csv of its models (a model-map run; scripts/train-models.sh writes it).
+void write_learning_curve(Context& c) {
+  const fs::path file = c.options.dir / "learning_curve.csv";
+  if (!fs::exists(file)) return;
+  const auto plots = fig::learning_curve_plots(fig::read_learning_curve_csv(file));
+  const char* stems[] = {"learning_curve_loss", "learning_curve_val_iou"};
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    add_plot(c, "training", c.options.dir / "figures" / stems[i], 720, 420, plots[i].title,
+             [&](fig::PlotCanvas& canvas) { fig::draw_line_plot(canvas, plots[i]); });
+  }
+}
+
 struct FiguresSummary {
   std::size_t figures = 0;
   std::vector<std::string> notes;
@@ -548,6 +562,7 @@ FiguresSummary write_figures(const FiguresOptions& o) {
   write_image_figures(c);
   write_distribution_plots(c);
   write_scaling_plots(c);
+  write_learning_curve(c);
 
   const auto penalty = analysis::parse_failure_penalty(e.value("failure_penalty", std::string("2max")));
   fig::RunReportInput report{c.run.manifest, analysis::summarize(c.run.records, penalty, analysis::table_seed_from_manifest(c.run.manifest)), penalty, {}, c.figures, c.notes};

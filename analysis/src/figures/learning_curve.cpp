@@ -1,0 +1,84 @@
+// Learning-curve figure; see learning_curve.hpp.
+#include "urabench/analysis/figures/learning_curve.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "urabench/core/error.hpp"
+
+namespace urabench::analysis::figures {
+namespace {
+
+constexpr const char* kHeader = "member,epoch,loss,val_dice_loss,val_iou,seconds,learning_rate";
+
+std::string member_name(const std::string& member) {
+  if (member == "unet") return "U-Net";
+  if (member == "deeplabv3plus") return "DeepLabV3+";
+  return member;
+}
+
+}  // namespace
+
+std::vector<LearningCurvePoint> read_learning_curve_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw core::InputError(fmt::format("{}: cannot read", file.string()));
+  std::string line;
+  if (!std::getline(in, line) || line != kHeader) {
+    throw core::InputError(fmt::format("{}:1: not a learning curve (expected the header '{}')", file.string(), kHeader));
+  }
+  std::vector<LearningCurvePoint> out;
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    if (f.size() != 7) throw core::InputError(fmt::format("{}:{}: expected 7 fields, got {}", file.string(), n, f.size()));
+    try {
+      std::size_t used = 0;
+      LearningCurvePoint p{f[0], std::stoi(f[1], &used), 0, 0};
+      if (used != f[1].size()) throw std::invalid_argument("epoch");
+      p.loss = std::stod(f[2], &used);
+      if (used != f[2].size()) throw std::invalid_argument("loss");
+      p.val_iou = std::stod(f[4], &used);
+      if (used != f[4].size()) throw std::invalid_argument("val_iou");
+      out.push_back(std::move(p));
+    } catch (const std::exception&) {
+      throw core::InputError(fmt::format("{}:{}: epoch, loss and val_iou must be numbers", file.string(), n));
+    }
+  }
+  return out;
+}
+
+std::vector<LinePlot> learning_curve_plots(const std::vector<LearningCurvePoint>& points) {
+  std::vector<std::string> members;
+  std::map<std::string, std::vector<const LearningCurvePoint*>> by_member;
+  for (const LearningCurvePoint& p : points) {
+    if (!by_member.contains(p.member)) members.push_back(p.member);
+    by_member[p.member].push_back(&p);
+  }
+  std::vector<LinePlot> plots;
+  for (const bool loss : {true, false}) {
+    LinePlot plot{loss ? "training loss per epoch" : "validation IoU per epoch", {}, {}, {}, {}};
+    std::vector<double> xs, ys;
+    for (const std::string& m : members) {
+      Series s{member_name(m), {}, {}, series_colour(plot.series.size()), true, false};
+      for (const LearningCurvePoint* p : by_member[m]) {
+        s.x.push_back(p->epoch);
+        s.y.push_back(loss ? p->loss : 100.0 * p->val_iou);
+      }
+      xs.insert(xs.end(), s.x.begin(), s.x.end());
+      ys.insert(ys.end(), s.y.begin(), s.y.end());
+      plot.series.push_back(std::move(s));
+    }
+    if (!loss) plot.notes.push_back("IoU of the traversable class on the held-out training tiles, not the test split");
+    plot.x = fit_axis("epoch", xs);
+    plot.y = fit_axis(loss ? "loss (weighted cross-entropy + Dice)" : "validation IoU (%)", ys);
+    plots.push_back(std::move(plot));
+  }
+  return plots;
+}
+
+}  // namespace urabench::analysis::figures
