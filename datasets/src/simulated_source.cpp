@@ -105,7 +105,7 @@ std::size_t false_positives_for(double target, double tp, double fn, double back
 
 // Probability from the predicted classes: 0.5 +- confidence, ramping over `blur` cells from each
 // predicted edge, plus the noise field.
-// `depth`: per cell, the factor of `confidence` (1 but in shallow missed discs).
+// `depth`: per cell, the factor of `confidence` (1 but in shallow missed discs); empty means 1 everywhere.
 core::ProbabilityGrid soften(const std::vector<std::uint8_t>& pred, int w, int h, const PerceptionErrorModel& m,
                              const cv::Mat& noise, const std::vector<float>& depth) {
   cv::Mat inside(h, w, CV_8U), outside(h, w, CV_8U);
@@ -127,7 +127,8 @@ core::ProbabilityGrid soften(const std::vector<std::uint8_t>& pred, int w, int h
       const double d = p ? d_in.at<float>(y, x) : d_out.at<float>(y, x);
       const double confidence = p && m.positive_confidence > 0.0
                                     ? m.positive_confidence
-                                    : m.confidence * depth[static_cast<std::size_t>(y) * w + x];
+                                    : depth.empty() ? m.confidence
+                                                    : m.confidence * depth[static_cast<std::size_t>(y) * w + x];
       const double signed_conf = (p ? 1.0 : -1.0) * confidence * std::min(1.0, d / blur);
       const double v = 0.5 + signed_conf + noise.at<float>(y, x);
       out[{x, y}] = static_cast<float>(std::clamp(v, 0.0, 1.0));
@@ -257,7 +258,8 @@ core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const P
         thin_rng(detail::mix_seed(seed, 4));
     SplitMix64 depth_rng(detail::mix_seed(seed, 6));
     std::vector<std::uint8_t> pred(truth.values().begin(), truth.values().end());
-    std::vector<float> depth(truth.size(), 1.0f);
+    std::vector<float> depth;  // only shallow misses need a per-cell factor
+    if (model.shallow_misses > 0.0) depth.assign(truth.size(), 1.0f);
     const auto missed = static_cast<std::size_t>(std::lround((1.0 - recall) * positives));
     const auto thinned = static_cast<std::size_t>(std::lround(model.thin_fraction * static_cast<double>(missed)));
     flip_discs(pred, truth, traversable, missed - thinned, model.miss_radius, 1, miss_rng, model.radius_spread,

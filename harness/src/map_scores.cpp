@@ -58,6 +58,12 @@ MapScore score_one(const datasets::SceneMaps& maps, MapScore s, const Problems& 
 std::vector<MapScore> score_maps(const nlohmann::json& source_config, std::uint64_t run_seed,
                                  const std::vector<analysis::Record>& records,
                                  const std::optional<fs::path>& data_root) {
+  return score_maps(*datasets::make_probability_source(source_config), run_seed, records, data_root);
+}
+
+std::vector<MapScore> score_maps(const datasets::ProbabilitySource& source, std::uint64_t run_seed,
+                                 const std::vector<analysis::Record>& records,
+                                 const std::optional<fs::path>& data_root) {
   using Key = std::tuple<std::string, std::string, std::string>;
   std::map<Key, MapScore> images;
   std::map<Key, std::map<int, std::pair<core::Cell, core::Cell>>> problems;  // by problem number: one per problem
@@ -68,7 +74,6 @@ std::vector<MapScore> score_maps(const nlohmann::json& source_config, std::uint6
     s.dataset = r.dataset, s.split = r.split, s.image = r.image;
     s.grid_width = r.grid_width, s.grid_height = r.grid_height;
   }
-  const auto source = datasets::make_probability_source(source_config);
   const auto root = datasets::data_root(data_root);
   // The runner's image records: the split's listing where there is one, else the bare stem
   // (synthetic scenes are made from it).
@@ -96,7 +101,7 @@ std::vector<MapScore> score_maps(const nlohmann::json& source_config, std::uint6
     try {
       const MapScore& s = out[i];
       const datasets::SceneMaps maps =
-          source->load(records_of[i], s.grid_width, s.grid_height, case_seed(run_seed, s.dataset, s.split, s.image));
+          source.load(records_of[i], s.grid_width, s.grid_height, case_seed(run_seed, s.dataset, s.split, s.image));
       out[i] = score_one(maps, s, problems_of[i]);
     } catch (const std::exception& e) {
       errors[i] = fmt::format("{}/{}/{}: {}", out[i].dataset, out[i].split, out[i].image, e.what());

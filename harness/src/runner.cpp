@@ -183,7 +183,8 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
 
   // Planners are built once up front so that bad names or parameters fail before any work.
   std::vector<PlannerBlueprint> blueprints = make_blueprints(e);
-  const auto source = datasets::make_probability_source(e.source);
+  const std::shared_ptr<const datasets::ProbabilitySource> source =
+      options.source ? options.source : datasets::make_probability_source(e.source);
   const auto root = datasets::data_root(options.data_root ? options.data_root : e.data_root);
 
   // Enumerate cases in a fixed order: datasets as configured, images by stem, problems by id, planners.

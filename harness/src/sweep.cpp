@@ -42,11 +42,13 @@ struct RunResults {
   std::vector<DatasetMapScore> maps;
 };
 
-RunResults results_of(const fs::path& dir, const std::vector<MapScore>& scores, analysis::FailurePenalty penalty,
-                      std::uint64_t seed) {
-  const RunDirectory run(dir);
-  return {analysis::summarize(analysis::read_records_for_tables(run.records().string()), penalty, seed),
-          mean_by_dataset(scores)};
+RunResults results_of(const std::vector<analysis::Record>& records, const std::vector<MapScore>& scores,
+                      analysis::FailurePenalty penalty, std::uint64_t seed) {
+  return {analysis::summarize(records, penalty, seed), mean_by_dataset(scores)};
+}
+
+std::vector<analysis::Record> records_of(const fs::path& dir) {
+  return analysis::read_records_for_tables(RunDirectory(dir).records().string());
 }
 
 const DatasetMapScore* maps_of(const RunResults& r, const std::string& dataset) {
@@ -186,10 +188,12 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
 
 SweepSummary run_sweep(const Experiment& s, const RunOptions& options) {
   if (s.sweep.empty()) throw InputError(fmt::format("{}: has no [sweep]", s.file.string()));
-  // Every point's source is built once before any work, so a bad value fails first.
+  // Every point's source is built once, before any work, so a bad value fails first; the runner and
+  // the map scores use it (a model source loads its networks once per point, not three times).
+  std::vector<std::shared_ptr<const datasets::ProbabilitySource>> sources;
   for (std::size_t k = 0; k < s.sweep.size(); ++k) {
     try {
-      (void)datasets::make_probability_source(sweep_point_experiment(s, k).source);
+      sources.push_back(datasets::make_probability_source(sweep_point_experiment(s, k).source));
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: sweep point {} ({}): {}", s.file.string(), k + 1, s.sweep[k].label, e.what()));
     }
@@ -208,16 +212,17 @@ SweepSummary run_sweep(const Experiment& s, const RunOptions& options) {
     RunOptions o = options;
     o.out = point_dir(out, k);
     o.overwrite = false;  // cleared above
+    o.source = sources[k];
     if (options.progress) fmt::print(stderr, "sweep point {}/{}: {}\n", k + 1, s.sweep.size(), s.sweep[k].label);
     const Experiment e = sweep_point_experiment(s, k);
     summary.points.push_back(run_experiment(e, o));
     const RunSummary& r = summary.points.back();
     if (!r.write_error.empty() || r.not_run > 0) return summary;  // the caller reports; --resume finishes it
-    const std::vector<MapScore> scores = score_maps(e.source, e.seed, analysis::read_records_for_tables(
-                                                                          RunDirectory(o.out).records().string()),
-                                                    options.data_root ? options.data_root : e.data_root);
+    const std::vector<analysis::Record> records = records_of(o.out);
+    const std::vector<MapScore> scores =
+        score_maps(*sources[k], e.seed, records, options.data_root ? options.data_root : e.data_root);
     core::write_file_atomic(o.out / "map_scores.csv", map_scores_csv(scores));
-    const RunResults results = results_of(o.out, scores, penalty, e.seed);
+    const RunResults results = results_of(records, scores, penalty, e.seed);
     for (const auto& row : results.rows) {
       SweepRow sr;
       sr.point = k;
@@ -234,7 +239,7 @@ SweepSummary run_sweep(const Experiment& s, const RunOptions& options) {
         fs::exists(scores_file) ? read_map_scores_csv(scores_file) : score_run_maps(*s.sweep_mark, options.data_root);
     const auto manifest = RunDirectory(*s.sweep_mark).read_manifest();
     const std::uint64_t seed = manifest ? analysis::table_seed_from_manifest(*manifest) : analysis::kDefaultTableSeed;
-    mark = results_of(*s.sweep_mark, scores, penalty, seed);
+    mark = results_of(records_of(*s.sweep_mark), scores, penalty, seed);
   }
   // Datasets as the rows came, Table II before Table III, then planner and point.
   std::stable_sort(summary.rows.begin(), summary.rows.end(), [](const SweepRow& a, const SweepRow& b) {

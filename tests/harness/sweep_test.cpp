@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +12,7 @@
 
 #include "urabench/analysis/record.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/datasets/probability_source.hpp"
 #include "urabench/harness/experiment.hpp"
 #include "urabench/harness/map_scores.hpp"
 #include "urabench/harness/sweep.hpp"
@@ -174,6 +176,25 @@ TEST_F(Sweep, EachPointIsARunAndTheSummaryAgreesWithItsRecords) {
   Experiment missing = experiment("[sweep]\nmark = \"" + (dir_ / "nothing").string() + "\"\n[sweep.source]\niou = [0.6, 0.95]\n");
   o.out = dir_ / "missing";
   EXPECT_NE(message_of([&] { run_sweep(missing, o); }).find("no records.jsonl"), std::string::npos);
+}
+
+// A model source loads its networks when it is built; a sweep must build each point's source once,
+// not once to validate it, once to run and once to score the maps. A stand-in "model" type counts.
+TEST_F(Sweep, EachPointBuildsItsSourceOnce) {
+  static std::atomic<int> built{0};
+  urabench::datasets::register_probability_source("model", [](const nlohmann::json& config) {
+    ++built;
+    nlohmann::json simulated = config;
+    simulated["type"] = "simulated";
+    return urabench::datasets::make_probability_source(simulated);
+  });
+  Experiment e = experiment("[sweep.source]\niou = [0.6, 0.95]\n");
+  e.source["type"] = "model";
+  built = 0;
+  const SweepSummary s = run_sweep(e, options());
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_EQ(s.rows.size(), 4u);
+  EXPECT_EQ(built.load(), 2);
 }
 
 TEST(MapScores, CsvRoundTripsAndBadFilesAreNamed) {

@@ -13,6 +13,10 @@
 #include "urabench/analysis/map_structure.hpp"
 #include "urabench/analysis/record.hpp"
 
+namespace urabench::datasets {
+class ProbabilitySource;
+}
+
 namespace urabench::harness {
 
 struct MapScore {
@@ -32,6 +36,10 @@ struct MapScore {
 // image (case_seed(run_seed, dataset, split, image)), in parallel. Sorted by dataset, split, image.
 // Throws core::InputError when a map cannot be loaded or has no ground truth.
 std::vector<MapScore> score_maps(const nlohmann::json& source, std::uint64_t run_seed,
+                                 const std::vector<analysis::Record>& records,
+                                 const std::optional<std::filesystem::path>& data_root);
+// The same with the source already built (from the run's [source] table).
+std::vector<MapScore> score_maps(const datasets::ProbabilitySource& source, std::uint64_t run_seed,
                                  const std::vector<analysis::Record>& records,
                                  const std::optional<std::filesystem::path>& data_root);
 

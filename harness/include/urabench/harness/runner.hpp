@@ -3,11 +3,16 @@
 // appending one record per case, then writes the tables.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "urabench/harness/experiment.hpp"
+
+namespace urabench::datasets {
+class ProbabilitySource;
+}
 
 namespace urabench::harness {
 
@@ -27,6 +32,9 @@ struct RunOptions {
   double time_budget_seconds = 0.0;  // > 0: no new case starts once this much wall time is spent
   // Only enumerate: fill RunSummary::case_keys and return; nothing is run or written.
   bool list_only = false;
+  // The experiment's [source], already built by the caller from exactly that table (a sweep builds
+  // each point's once, so a model source loads its networks once); null: the runner builds it.
+  std::shared_ptr<const datasets::ProbabilitySource> source;
 };
 
 struct RunSummary {
