@@ -69,9 +69,13 @@ void show_divergence(const Traverse& t, const std::vector<core::Cell>& authors_p
 }
 
 // The authors' D* Lite (DLITE.py): diagonal moves cost 2, rhs becomes infinity after an obstacle,
-// Euclidean heuristic, ties between moves in their neighbour order.
-const nlohmann::json kDStarLiteAuthors = {
-    {"diagonal_cost", 2.0}, {"rhs_after_obstacle", "infinity"}, {"heuristic", "euclidean"}, {"tie_breaking", "authors"}};
+// Euclidean heuristic, ties between moves in their neighbour order, and a move costs infinity
+// when either of its cells is a known obstacle (linkCostGrabber tests both).
+const nlohmann::json kDStarLiteAuthors = {{"diagonal_cost", 2.0},
+                                          {"rhs_after_obstacle", "infinity"},
+                                          {"heuristic", "euclidean"},
+                                          {"tie_breaking", "authors"},
+                                          {"link_cost", "both_cells"}};
 
 // The authors' D* Lite cast 300 rays (DLITE.py castRays), in their pattern.
 SimulationOptions authors_sensor(int rays) {
@@ -81,12 +85,8 @@ SimulationOptions authors_sensor(int rays) {
   return o;
 }
 
-// Closest match reached: the same trajectory for the first 258 cells; then, at (395, 272), the
-// authors' robot steps down and oscillates for a few moves where ours steps left, and the run ends
-// 6 moves (1.2 %) longer. Not the queue's order among equal keys (theirs ties by (x, y), ours by
-// y * width + x): with queue_order = "xy" the trajectory is the same cell for cell (checked
-// below); what is left is not known (docs/deviations.md). So: the shared prefix, and moves and
-// length within 1.5 %, where the paper's reading is 45 % off.
+// Reached: their trajectory cell for cell (514 cells, length 518.385) and their 453 replans
+// (moves at which the sensor revealed an obstacle, as urabench counts them).
 TEST(AuthorsMode, DStarLiteMatchesTheAuthorsTraverse) {
   URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
   const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "DLITE");
@@ -96,15 +96,13 @@ TEST(AuthorsMode, DStarLiteMatchesTheAuthorsTraverse) {
 
   const Traverse t = run(p, "dstarlite", kDStarLiteAuthors, *ref_path, authors_sensor(300));
   report("dstarlite authors", t, *ref, ref_path->size());
+  show_divergence(t, *ref_path, p.truth);
   ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
   // The authors' trajectory lists every cell the robot stood on, start included.
   ASSERT_EQ(ref_path->size(), ref->at("path_cells").get<std::size_t>());
-  EXPECT_GE(t.first_difference, 250u);
-  const double cells = static_cast<double>(ref_path->size()), length = ref->at("path_length").get<double>();
-  EXPECT_NEAR(static_cast<double>(t.result.path.size()), cells, 0.015 * cells);
-  EXPECT_NEAR(t.length, length, 0.015 * length);
-  // Their replans: moves at which the sensor revealed an obstacle, as urabench counts them.
-  EXPECT_NEAR(static_cast<double>(t.result.replans), ref->at("replans").get<double>(), 0.015 * ref->at("replans").get<double>());
+  EXPECT_EQ(t.result.path, *ref_path);
+  EXPECT_NEAR(t.length, ref->at("path_length").get<double>(), 1e-6);
+  EXPECT_EQ(t.result.replans, ref->at("replans").get<std::uint64_t>());
 
   // Their heap's (x, y) order of equal keys changes nothing here.
   nlohmann::json xy = kDStarLiteAuthors;
@@ -112,6 +110,29 @@ TEST(AuthorsMode, DStarLiteMatchesTheAuthorsTraverse) {
   const Traverse t_xy = run(p, "dstarlite", xy, *ref_path, authors_sensor(300));
   EXPECT_EQ(t_xy.result.path, t.result.path);
   EXPECT_EQ(t_xy.result.expanded, t.result.expanded);
+}
+
+// The match needs link_cost = "both_cells" together with their rhs defect: without it the run
+// parts at cell 258 (the closest match before, 520 cells), and with D* Lite's rhs the link cost
+// changes no trajectory (nothing enters an obstacle either way), only the expansions.
+TEST(AuthorsMode, DStarLiteMatchNeedsBothCellLinkCostsWithTheirRhsDefect) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "DLITE");
+  ASSERT_TRUE(ref_path);
+  nlohmann::json entered = kDStarLiteAuthors;
+  entered["link_cost"] = "entered_cell";
+  const Traverse t = run(p, "dstarlite", entered, *ref_path, authors_sensor(300));
+  ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
+  EXPECT_NE(t.result.path, *ref_path);
+  EXPECT_LT(t.first_difference, ref_path->size());
+
+  nlohmann::json exact = kDStarLiteAuthors, exact_entered = entered;
+  exact["rhs_after_obstacle"] = exact_entered["rhs_after_obstacle"] = "best_successor";
+  const Traverse both = run(p, "dstarlite", exact, *ref_path, authors_sensor(300));
+  const Traverse one = run(p, "dstarlite", exact_entered, *ref_path, authors_sensor(300));
+  ASSERT_TRUE(both.result.reached_goal && one.result.reached_goal);
+  EXPECT_EQ(both.result.path, one.result.path);
+  EXPECT_NE(both.result.path, *ref_path);
 }
 
 // The paper's reading stays far from it: the check above can fail.
@@ -130,6 +151,7 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   EXPECT_THROW(make_replanner("dstarlite", {{"rhs_after_obstacle", "zero"}}), core::InputError);
   EXPECT_THROW(make_replanner("dstarlite", {{"tie_breaking", "random"}}), core::InputError);
   EXPECT_THROW(make_replanner("dstarlite", {{"queue_order", "yx"}}), core::InputError);
+  EXPECT_THROW(make_replanner("dstarlite", {{"link_cost", "exit_cell"}}), core::InputError);
   EXPECT_THROW(make_replanner("urdstar", {{"queue_order", "yx"}}), core::InputError);
   EXPECT_EQ(make_replanner("dstarlite", {{"queue_order", "xy"}})->parameters().at("queue_order"), "xy");
   EXPECT_EQ(make_replanner("urdstar", {{"queue_order", "xy"}})->parameters().at("queue_order"), "xy");
@@ -137,10 +159,12 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(params.at("diagonal_cost").get<double>(), 2.0);
   EXPECT_EQ(params.at("rhs_after_obstacle"), "infinity");
   EXPECT_EQ(params.at("tie_breaking"), "authors");
+  EXPECT_EQ(params.at("link_cost"), "both_cells");
   const auto defaults = make_replanner("dstarlite")->parameters();
   EXPECT_EQ(defaults.at("diagonal_cost").get<double>(), std::sqrt(2.0));
   EXPECT_EQ(defaults.at("rhs_after_obstacle"), "best_successor");
   EXPECT_EQ(defaults.at("queue_order"), "cell_index");
+  EXPECT_EQ(defaults.at("link_cost"), "entered_cell");
 }
 
 // The authors' RRA* (RRA.py): diagonal moves cost 1 (linkCostGrabber), repairs only when the next

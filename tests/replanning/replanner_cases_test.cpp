@@ -177,6 +177,7 @@ INSTANTIATE_TEST_SUITE_P(
     Replanners, EveryReplanner,
     ::testing::Values(Named{"dstarlite", "dstarlite", {{"check_invariants", true}}},
                       Named{"dstarlite_threshold", "dstarlite", {{"belief", "threshold"}}},
+                      Named{"dstarlite_both_cells", "dstarlite", {{"link_cost", "both_cells"}, {"check_invariants", true}}},
                       Named{"rrastar", "rrastar", nlohmann::json::object()},
                       Named{"urdstar", "urdstar", nlohmann::json::object()},
                       Named{"urdstar_authors", "urdstar", {{"heuristic", "authors"}}},

@@ -98,6 +98,11 @@ INSTANTIATE_TEST_SUITE_P(
         OracleCase{"dstarlite_free", "dstarlite", {{"check_invariants", true}}, OracleCost::length},
         OracleCase{"dstarlite_threshold", "dstarlite", {{"belief", "threshold"}, {"check_invariants", true}}, OracleCost::length},
         OracleCase{"dstarlite_euclidean", "dstarlite", {{"heuristic", "euclidean"}, {"check_invariants", true}}, OracleCost::length},
+        // The authors' link costs (infinity also out of an obstacle) with D* Lite's rhs: the same
+        // distances between free cells, so the same oracle; the threshold belief frees cells too.
+        OracleCase{"dstarlite_both_cells", "dstarlite", {{"link_cost", "both_cells"}, {"check_invariants", true}}, OracleCost::length},
+        OracleCase{"dstarlite_both_cells_threshold", "dstarlite",
+                   {{"link_cost", "both_cells"}, {"belief", "threshold"}, {"check_invariants", true}}, OracleCost::length},
         OracleCase{"rrastar_free", "rrastar", nlohmann::json::object(), OracleCost::length},
         OracleCase{"rrastar_threshold", "rrastar", {{"belief", "threshold"}}, OracleCost::length},
         OracleCase{"urdstar_admissible_probability", "urdstar", kUrdAdmissible, OracleCost::urd_admissible},

@@ -181,6 +181,10 @@ void DStarLiteCore::expand_until_start_consistent() {
       continue;
     }
     ++expanded_;
+    if (authors_links_) {
+      expand_authors(u);
+      continue;
+    }
     // Nothing can enter a blocked u, so no predecessor's rhs depends on g(u).
     const bool enterable = !costs_->blocked(u);
     if (g_[u] > rhs_[u]) {
@@ -214,12 +218,44 @@ void DStarLiteCore::expand_until_start_consistent() {
   }
 }
 
+void DStarLiteCore::expand_authors(std::uint32_t u) {
+  const bool u_blocked = costs_->blocked(u);
+  // c(s, u) of the authors: infinity when s or u is a known obstacle.
+  const auto link = [&](std::uint32_t s, bool diagonal) {
+    return (u_blocked || costs_->blocked(s)) ? kInfinity : costs_->enter(u, diagonal);
+  };
+  open_.pop();  // u is the top
+  if (g_[u] > rhs_[u]) {
+    g_[u] = rhs_[u];
+    for_each_neighbour(u, [&](std::uint32_t s, bool diagonal) {
+      if (s != goal_i_) rhs_[s] = std::min(rhs_[s], link(s, diagonal) + g_[u]);
+      update_vertex(s);
+    });
+    return;
+  }
+  const double g_old = g_[u];
+  g_[u] = kInfinity;
+  // For s in Pred(u) and u itself: rhs(s) == c(s, u) + g_old, in doubles (inf == inf + g_old).
+  const auto recompute = [&](std::uint32_t s, double c) {
+    if (s != goal_i_ && rhs_[s] == c + g_old) rhs_[s] = costs_->blocked(s) ? kInfinity : best_successor(s);
+    update_vertex(s);
+  };
+  for_each_neighbour(u, [&](std::uint32_t s, bool diagonal) { recompute(s, link(s, diagonal)); });
+  recompute(u, u_blocked ? kInfinity : costs_->straight(u));
+}
+
 void DStarLiteCore::begin_cost_changes() {
   km_ += fixed_origin_ ? h_.evaluate(origin_, start_, start_goal_distance_) : h_(last_, start_);
   last_ = start_;
 }
 
 void DStarLiteCore::cost_changed(std::uint32_t v, double old_straight, double old_diagonal) {
+  if (authors_links_ && old_straight == kInfinity && !costs_->blocked(v) && v != goal_i_) {
+    // An obstacle became free (never in the authors' runs, whose sensor writes only obstacles):
+    // its moves out are finite again.
+    rhs_[v] = best_successor(v);
+    update_vertex(v);
+  }
   const int vx = static_cast<int>(v % static_cast<std::uint32_t>(width_));
   const int vy = static_cast<int>(v / static_cast<std::uint32_t>(width_));
   for (const core::Step& step : kEightNeighbours) {
@@ -227,6 +263,21 @@ void DStarLiteCore::cost_changed(std::uint32_t v, double old_straight, double ol
     if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
     const auto u = static_cast<std::uint32_t>(ny * width_ + nx);
     if (u == goal_i_) continue;
+    if (authors_links_) {
+      // Their cost-change loop: a u that is a known obstacle (sensed in this batch or before) has
+      // c_old = c_new = infinity, so its rhs stays; UpdateVertex(u) either way.
+      if (!costs_->blocked(u)) {
+        const double c_old = step.diagonal() ? old_diagonal : old_straight;
+        const double c_new = costs_->enter(v, step.diagonal());
+        if (c_old > c_new) {
+          rhs_[u] = std::min(rhs_[u], c_new + g_[v]);
+        } else if (rhs_[u] == c_old + g_[v]) {
+          rhs_[u] = rhs_infinite_after_increase_ ? kInfinity : best_successor(u);
+        }
+      }
+      update_vertex(u);
+      continue;
+    }
     const double c_old = step.diagonal() ? old_diagonal : old_straight;
     const double c_new = costs_->enter(v, step.diagonal());
     if (c_old == c_new) continue;
@@ -301,7 +352,10 @@ std::string DStarLiteCore::check_invariants(bool check_keys) const {
   if (!open_.valid()) return "queue: heap order or position index broken";
   for (std::uint32_t i = 0; i < g_.size(); ++i) {
     const double expected = i == goal_i_ ? 0.0 : best_successor(i);
-    if (rhs_[i] != expected) {
+    // With the authors' link costs nothing reads the rhs of an obstacle cell, and their code
+    // leaves it as it was when the cell was sensed.
+    const bool rhs_unused = authors_links_ && costs_->blocked(i);
+    if (!rhs_unused && rhs_[i] != expected) {
       return fmt::format("cell {}: rhs {} but min over successors of c + g is {}", i, rhs_[i], expected);
     }
     const bool queued = heap_pos_[qid(i)] >= 0;

@@ -4,6 +4,8 @@
 // (1 or sqrt(2); the authors' code used 2 for diagonals, a defect), blocked cells infinite. The
 // belief starts all free, as the authors ran it.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "urabench/replanning/dstar_lite_core.hpp"
 #include "urabench/replanning/param_fields.hpp"
@@ -29,6 +31,11 @@ struct DStarLiteParams {
   // DStarLiteCore::set_authors_queue_order). Not part of tie_breaking = "authors" (measured in
   // docs/deviations.md).
   bool xy_queue_order = false;
+  // link_cost: "entered_cell" (a move costs what the cell entered costs; infinity into an
+  // obstacle) or "both_cells" (the authors' linkCostGrabber: infinity also out of an obstacle;
+  // DStarLiteCore::set_authors_link_costs). With rhs_after_obstacle = "infinity" it decides the
+  // authors' trajectory; with D* Lite's rhs it changes only the expansions (docs/deviations.md).
+  bool authors_link_costs = false;
 
   // Every parameter, declared once (planners/params.hpp).
   template <class V>
@@ -44,6 +51,8 @@ struct DStarLiteParams {
              "ties between equally cheap moves: ours, or the authors' neighbour order");
     v.choice("queue_order", xy_queue_order, {{"cell_index", false}, {"xy", true}},
              "equal keys leave the queue by cell index, or by (x, y) as the authors' heapq");
+    v.choice("link_cost", authors_link_costs, {{"entered_cell", false}, {"both_cells", true}},
+             "a move costs what the entered cell costs, or infinity also out of an obstacle (the authors')");
   }
   nlohmann::json to_json() const { return planners::write_params(*this); }
   DStarLiteParams with(const nlohmann::json& overrides, const std::string& planner) const {
@@ -80,6 +89,7 @@ class DStarLite final : public Replanner {
   EdgeCosts costs_;
   DStarLiteCore core_;
   std::uint64_t expanded_before_ = 0;
+  std::vector<std::pair<double, double>> old_costs_;  // update(), link_cost = "both_cells": one batch
 };
 
 }  // namespace urabench::replanning

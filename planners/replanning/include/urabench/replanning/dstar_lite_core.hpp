@@ -88,6 +88,18 @@ class DStarLiteCore {
   // smaller x, then the smaller y, where urabench's queue breaks ties by the cell index
   // y * width + x. The queue then numbers cells x * height + y. Set before initialise.
   void set_authors_queue_order(bool on) noexcept { authors_queue_ = on; }
+  // The authors' link costs (DLITE.py linkCostGrabber): a move costs infinity when either of its
+  // two cells is a known obstacle, not only the cell entered. In exact D* Lite this changes no g
+  // of a free cell (nothing enters an obstacle either way), only the bookkeeping of obstacle
+  // cells; with rhs_infinite_after_increase it decides the run (docs/deviations.md, "Why the
+  // D* Lite match is exact"): an obstacle cell expanded as underconsistent then recomputes the
+  // rhs of each neighbour whose rhs is infinity (rhs(s) == c(s, u) + g_old holds as
+  // inf == inf + g_old), which repairs the cells that defect left at infinity. Implemented as
+  // their ComputeShortestPath does it (expand_authors): every neighbour of an expanded cell gets
+  // UpdateVertex, u itself is tested as a predecessor with c(u, u) = its straight cost. The
+  // caller must refresh the costs of a whole batch of sensed cells before the first
+  // cost_changed (their scan writes the whole belief first). Set before initialise.
+  void set_authors_link_costs(bool on) noexcept { authors_links_ = on; }
   // The authors' URD* (URD.py CalculateHeuristic, ComputeKey, the kM update): the heuristic is
   // measured from the start cell given to initialise (their original start, or the robot's cell
   // at the last tree reset), not from the robot; the start's own key then carries h(origin,
@@ -150,6 +162,8 @@ class DStarLiteCore {
   void merge_incons();
   void next_closed();  // a new, empty CLOSED (none between searches)
   void expand_until_start_consistent();
+  // One expansion of the top cell u under set_authors_link_costs (after the k_old < k_new test).
+  void expand_authors(std::uint32_t u);
   std::uint32_t index(core::Cell c) const { return static_cast<std::uint32_t>(c.y * width_ + c.x); }
   // The queue's id of cell index s, and back: s itself, or x * height + y with the authors' order.
   std::uint32_t qid(std::uint32_t s) const noexcept {
@@ -181,6 +195,7 @@ class DStarLiteCore {
   bool authors_move_order_ = false;
   bool authors_keys_ = false;
   bool authors_queue_ = false;
+  bool authors_links_ = false;
   bool merge_pending_ = false;  // INCONS joins OPEN at the next search
   // One byte a cell: CLOSED of the current search as a 7-bit stamp (no clearing between searches,
   // a sweep every 127), and the INCONS membership flag of the list incons_.
