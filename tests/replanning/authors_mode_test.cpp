@@ -254,16 +254,19 @@ TEST(AuthorsMode, RraStarSwitchesAreCheckedAndRecorded) {
 }
 
 // The authors' URD* (URD.py): their u(s) and gamma measured from the original start (or the last
-// reset); their tree: eps never in the priority, every reached cell in the tree, a backward step
-// charged with the robot-side cell's 1 - M; the tree taken as built (rhs = g, nothing queued);
-// D* Lite repairs and the robot's moves on step costs only (1, 1.1, obstacles infinite), rhs to
-// infinity after an obstacle, their keys and move order, no bound on re-expansions; resets on
-// their two-step oscillation test only. Their sensor writes only obstacles, 500 rays.
+// reset); their tree: eps never in the priority (8 passes from 6.2 in the first tree; their eps is
+// never restored, so a tree rebuilt at a reset is one pass), every reached cell in the tree, a
+// backward step charged with the robot-side cell's 1 - M; the tree taken as built (rhs = g,
+// nothing queued); D* Lite repairs and the robot's moves on step costs only (1, 1.1, obstacles
+// infinite), rhs to infinity after an obstacle, their keys and move order, no bound on
+// re-expansions; resets on their two-step oscillation test only. Their sensor writes only
+// obstacles, 500 rays.
 const nlohmann::json kUrdStarAuthors = {
     {"heuristic", "authors"},          {"heuristic_origin", "start"},   {"stall_steps", 0},
     {"reset_rule", "authors"},         {"rhs_after_obstacle", "infinity"}, {"tie_breaking", "authors"},
     {"bounded_reexpansion", false},    {"tree_seed", "as_built"},       {"repair_costs", "steps"},
-    {"tree_cells", "reached"},         {"tree_step_cost", "reached_cell"}, {"epsilon0", 1.0}};
+    {"tree_cells", "reached"},         {"tree_step_cost", "reached_cell"}, {"tree_passes", "authors"},
+    {"tree_schedule", "first_tree"}};
 
 SimulationOptions urd_authors_sensor() {
   SimulationOptions o = authors_sensor(500);
@@ -272,12 +275,8 @@ SimulationOptions urd_authors_sensor() {
   return o;
 }
 
-// Closest match reached: the same number of cells (402) and the same length, with 393 of the 402
-// trajectory cells equal (from cell 34 on, runs of equally long straight/diagonal orders differ,
-// the queue's order among equal keys as for D* Lite). Open: their pass loop reads as 8 passes
-// (eps counts down from 6.2 while the priority stays g + d - 1000 M), which is
-// tree_passes = "authors"; that gives the same first 197 cells but ends at 368 cells (-8.5 %).
-// A single pass (epsilon0 = 1), as here, matches their totals; docs/deviations.md.
+// Reached: their trajectory cell for cell (402 cells, length 461.061); 356 replans against their
+// 355 (not explained; within 1 %).
 TEST(AuthorsMode, UrdStarMatchesTheAuthorsTraverse) {
   URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
   const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "URD");
@@ -289,15 +288,30 @@ TEST(AuthorsMode, UrdStarMatchesTheAuthorsTraverse) {
   report("urdstar authors", t, *ref, ref_path->size());
   show_divergence(t, *ref_path, p.truth);
   ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
-  const double cells = static_cast<double>(ref_path->size()), length = ref->at("path_length").get<double>();
-  EXPECT_NEAR(static_cast<double>(t.result.path.size()), cells, 0.01 * cells);
-  EXPECT_NEAR(t.length, length, 0.01 * length);
+  EXPECT_EQ(t.result.path, *ref_path);
+  EXPECT_NEAR(t.length, ref->at("path_length").get<double>(), 1e-6);
   const double replans = ref->at("replans").get<double>();
   EXPECT_NEAR(static_cast<double>(t.result.replans), replans, 0.01 * replans);
-  EXPECT_GE(t.first_difference, 30u);
-  std::size_t equal = 0;
-  for (std::size_t i = 0; i < std::min(t.result.path.size(), ref_path->size()); ++i) equal += t.result.path[i] == (*ref_path)[i] ? 1 : 0;
-  EXPECT_GE(static_cast<double>(equal), 0.95 * cells);
+}
+
+// Their pass schedule decides it: one pass in every tree (epsilon0 = 1, the closest match before)
+// gives the same totals with 9 cells different; the 8 passes in every tree part after 197 cells.
+TEST(AuthorsMode, UrdStarMatchNeedsTheirPassSchedule) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "URD");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "URD");
+  ASSERT_TRUE(ref && ref_path);
+  nlohmann::json one_pass = kUrdStarAuthors, every_tree = kUrdStarAuthors;
+  one_pass["tree_schedule"] = "every_tree";
+  one_pass["epsilon0"] = 1.0;
+  every_tree["tree_schedule"] = "every_tree";
+  const Traverse one = run(p, "urdstar", one_pass, *ref_path, urd_authors_sensor());
+  const Traverse eight = run(p, "urdstar", every_tree, *ref_path, urd_authors_sensor());
+  report("urdstar one pass per tree", one, *ref, ref_path->size());
+  report("urdstar 8 passes per tree", eight, *ref, ref_path->size());
+  EXPECT_NE(one.result.path, *ref_path);
+  EXPECT_NE(eight.result.path, *ref_path);
+  EXPECT_LT(eight.first_difference, ref_path->size());
 }
 
 // The paper's reading, and the authors' mode with the paper's tree (real ARA* passes), stay far
@@ -309,7 +323,8 @@ TEST(AuthorsMode, UrdStarPaperReadingDiffersFromTheAuthors) {
   ASSERT_TRUE(ref && ref_path);
   const double length = ref->at("path_length").get<double>();
   nlohmann::json ara_tree = kUrdStarAuthors;
-  ara_tree.erase("epsilon0");
+  ara_tree["tree_passes"] = "ara";
+  ara_tree["tree_schedule"] = "every_tree";
   for (const auto& [what, params, options] : {std::tuple{"paper", nlohmann::json::object(), SimulationOptions{}},
                                               std::tuple{"authors, ARA* tree", ara_tree, urd_authors_sensor()}}) {
     const Traverse t = run(p, "urdstar", params, *ref_path, options);
@@ -321,7 +336,8 @@ TEST(AuthorsMode, UrdStarPaperReadingDiffersFromTheAuthors) {
 TEST(AuthorsMode, UrdStarSwitchesAreCheckedAndRecorded) {
   for (const auto& [key, bad] : std::vector<std::pair<std::string, std::string>>{
            {"heuristic_origin", "goal"}, {"reset_rule", "never"}, {"tree_seed", "none"}, {"repair_costs", "free"},
-           {"tree_passes", "many"}, {"tree_cells", "all"}, {"tree_step_cost", "both"}, {"rhs_after_obstacle", "zero"}}) {
+           {"tree_passes", "many"}, {"tree_cells", "all"}, {"tree_step_cost", "both"}, {"rhs_after_obstacle", "zero"},
+           {"tree_schedule", "once"}}) {
     EXPECT_THROW(make_replanner("urdstar", {{key, bad}}), core::InputError) << key;
   }
   EXPECT_THROW(make_replanner("urdstar", {{"repair_costs", "steps"}, {"straight_step", 2.0}}), core::InputError);
@@ -333,6 +349,7 @@ TEST(AuthorsMode, UrdStarSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(defaults.at("tree_seed"), "repaired");
   EXPECT_EQ(defaults.at("repair_costs"), "belief");
   EXPECT_EQ(defaults.at("tree_passes"), "ara");
+  EXPECT_EQ(defaults.at("tree_schedule"), "every_tree");
   EXPECT_EQ(defaults.at("tree_cells"), "expanded");
   EXPECT_EQ(defaults.at("tree_step_cost"), "entered_cell");
 }

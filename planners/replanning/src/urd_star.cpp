@@ -58,7 +58,11 @@ void UrdStar::build_tree(core::Cell from, double km) {
   core_.initialise(belief_->width(), belief_->height(), from, goal_, params_.repair_step_costs ? &step_costs_ : &costs_,
                    heuristic());
   core_.set_bounded_reexpansion(params_.bounded_reexpansion);
-  tree_expanded_ += ura_.build(*belief_, costs_, from, goal_, params_.tree, core_.lend_tree_workspace());
+  UraTreeParams tree = params_.tree;
+  // tree_schedule = "first_tree": the schedule ran to its end in the first tree, so a tree rebuilt
+  // at a reset is one pass at the last eps, 1.
+  if (params_.schedule_first_tree_only && resets_ > 0) tree.epsilon0 = 1.0;
+  tree_expanded_ += ura_.build(*belief_, costs_, from, goal_, tree, core_.lend_tree_workspace());
   core_.seed_from_tree(params_.tree_as_built);
   core_.set_km(km);
   search();  // Algorithm 3 line 5: ComputeShortestPath from the URA* tree

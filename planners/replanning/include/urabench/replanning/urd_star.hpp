@@ -64,6 +64,11 @@ struct UrdStarParams {
   // since the start - their two-step counter -, besides stall_steps; a reset is counted as a
   // replan but gamma changes only at sensor replans; k_m is carried over).
   bool authors_reset_rule = false;
+  // tree_schedule: "every_tree" (each tree, the first and every one rebuilt at a reset, runs the
+  // passes from epsilon0 down) or "first_tree" (URD.py: its eps is an attribute that the first
+  // Initialize counts down from 6.2 to 0.6 and nothing restores, so every later tree is a single
+  // pass; docs/deviations.md, "URD* initial tree").
+  bool schedule_first_tree_only = false;
   // tree.epsilon_in_priority, tree.expanded_only and tree.charge_reached_cell (ura_tree.hpp)
   // are read as tree_passes ("ara" / "authors"), tree_cells ("expanded" / "reached") and
   // tree_step_cost ("entered_cell" / "reached_cell").
@@ -108,7 +113,9 @@ struct UrdStarParams {
     v.choice("repair_costs", repair_step_costs, {{"belief", false}, {"steps", true}},
              "repairs cost moves by the belief, or (URD.py) by steps only (needs straight_step = 1)");
     v.choice("tree_passes", tree.epsilon_in_priority, {{"ara", true}, {"authors", false}},
-             "the tree's passes as ARA*, or the authors' single pass without eps in the key");
+             "the tree's passes as ARA*, or the authors' passes without eps in the key");
+    v.choice("tree_schedule", schedule_first_tree_only, {{"every_tree", false}, {"first_tree", true}},
+             "every tree runs the eps passes, or (the authors') only the first, later trees one pass");
     v.choice("tree_cells", tree.expanded_only, {{"expanded", true}, {"reached", false}},
              "the tree keeps expanded cells, or every cell reached");
     v.choice("tree_step_cost", tree.charge_reached_cell, {{"entered_cell", false}, {"reached_cell", true}},
