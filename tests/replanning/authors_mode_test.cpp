@@ -69,9 +69,13 @@ void show_divergence(const Traverse& t, const std::vector<core::Cell>& authors_p
 }
 
 // The authors' D* Lite (DLITE.py): diagonal moves cost 2, rhs becomes infinity after an obstacle,
-// Euclidean heuristic, ties between moves in their neighbour order.
-const nlohmann::json kDStarLiteAuthors = {
-    {"diagonal_cost", 2.0}, {"rhs_after_obstacle", "infinity"}, {"heuristic", "euclidean"}, {"tie_breaking", "authors"}};
+// Euclidean heuristic, ties between moves in their neighbour order, and a move costs infinity
+// when either of its cells is a known obstacle (linkCostGrabber tests both).
+const nlohmann::json kDStarLiteAuthors = {{"diagonal_cost", 2.0},
+                                          {"rhs_after_obstacle", "infinity"},
+                                          {"heuristic", "euclidean"},
+                                          {"tie_breaking", "authors"},
+                                          {"link_cost", "both_cells"}};
 
 // The authors' D* Lite cast 300 rays (DLITE.py castRays), in their pattern.
 SimulationOptions authors_sensor(int rays) {
@@ -81,12 +85,8 @@ SimulationOptions authors_sensor(int rays) {
   return o;
 }
 
-// Closest match reached: the same trajectory for the first 258 cells; then, at (395, 272), the
-// authors' robot steps down and oscillates for a few moves where ours steps left, and the run ends
-// 6 moves (1.2 %) longer. Not the queue's order among equal keys (theirs ties by (x, y), ours by
-// y * width + x): with queue_order = "xy" the trajectory is the same cell for cell (checked
-// below); what is left is not known (docs/deviations.md). So: the shared prefix, and moves and
-// length within 1.5 %, where the paper's reading is 45 % off.
+// Reached: their trajectory cell for cell (514 cells, length 518.385) and their 453 replans
+// (moves at which the sensor revealed an obstacle, as urabench counts them).
 TEST(AuthorsMode, DStarLiteMatchesTheAuthorsTraverse) {
   URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
   const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "DLITE");
@@ -96,15 +96,13 @@ TEST(AuthorsMode, DStarLiteMatchesTheAuthorsTraverse) {
 
   const Traverse t = run(p, "dstarlite", kDStarLiteAuthors, *ref_path, authors_sensor(300));
   report("dstarlite authors", t, *ref, ref_path->size());
+  show_divergence(t, *ref_path, p.truth);
   ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
   // The authors' trajectory lists every cell the robot stood on, start included.
   ASSERT_EQ(ref_path->size(), ref->at("path_cells").get<std::size_t>());
-  EXPECT_GE(t.first_difference, 250u);
-  const double cells = static_cast<double>(ref_path->size()), length = ref->at("path_length").get<double>();
-  EXPECT_NEAR(static_cast<double>(t.result.path.size()), cells, 0.015 * cells);
-  EXPECT_NEAR(t.length, length, 0.015 * length);
-  // Their replans: moves at which the sensor revealed an obstacle, as urabench counts them.
-  EXPECT_NEAR(static_cast<double>(t.result.replans), ref->at("replans").get<double>(), 0.015 * ref->at("replans").get<double>());
+  EXPECT_EQ(t.result.path, *ref_path);
+  EXPECT_NEAR(t.length, ref->at("path_length").get<double>(), 1e-6);
+  EXPECT_EQ(t.result.replans, ref->at("replans").get<std::uint64_t>());
 
   // Their heap's (x, y) order of equal keys changes nothing here.
   nlohmann::json xy = kDStarLiteAuthors;
@@ -112,6 +110,29 @@ TEST(AuthorsMode, DStarLiteMatchesTheAuthorsTraverse) {
   const Traverse t_xy = run(p, "dstarlite", xy, *ref_path, authors_sensor(300));
   EXPECT_EQ(t_xy.result.path, t.result.path);
   EXPECT_EQ(t_xy.result.expanded, t.result.expanded);
+}
+
+// The match needs link_cost = "both_cells" together with their rhs defect: without it the run
+// parts at cell 258 (the closest match before, 520 cells), and with D* Lite's rhs the link cost
+// changes no trajectory (nothing enters an obstacle either way), only the expansions.
+TEST(AuthorsMode, DStarLiteMatchNeedsBothCellLinkCostsWithTheirRhsDefect) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "DLITE");
+  ASSERT_TRUE(ref_path);
+  nlohmann::json entered = kDStarLiteAuthors;
+  entered["link_cost"] = "entered_cell";
+  const Traverse t = run(p, "dstarlite", entered, *ref_path, authors_sensor(300));
+  ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
+  EXPECT_NE(t.result.path, *ref_path);
+  EXPECT_LT(t.first_difference, ref_path->size());
+
+  nlohmann::json exact = kDStarLiteAuthors, exact_entered = entered;
+  exact["rhs_after_obstacle"] = exact_entered["rhs_after_obstacle"] = "best_successor";
+  const Traverse both = run(p, "dstarlite", exact, *ref_path, authors_sensor(300));
+  const Traverse one = run(p, "dstarlite", exact_entered, *ref_path, authors_sensor(300));
+  ASSERT_TRUE(both.result.reached_goal && one.result.reached_goal);
+  EXPECT_EQ(both.result.path, one.result.path);
+  EXPECT_NE(both.result.path, *ref_path);
 }
 
 // The paper's reading stays far from it: the check above can fail.
@@ -130,6 +151,7 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   EXPECT_THROW(make_replanner("dstarlite", {{"rhs_after_obstacle", "zero"}}), core::InputError);
   EXPECT_THROW(make_replanner("dstarlite", {{"tie_breaking", "random"}}), core::InputError);
   EXPECT_THROW(make_replanner("dstarlite", {{"queue_order", "yx"}}), core::InputError);
+  EXPECT_THROW(make_replanner("dstarlite", {{"link_cost", "exit_cell"}}), core::InputError);
   EXPECT_THROW(make_replanner("urdstar", {{"queue_order", "yx"}}), core::InputError);
   EXPECT_EQ(make_replanner("dstarlite", {{"queue_order", "xy"}})->parameters().at("queue_order"), "xy");
   EXPECT_EQ(make_replanner("urdstar", {{"queue_order", "xy"}})->parameters().at("queue_order"), "xy");
@@ -137,10 +159,12 @@ TEST(AuthorsMode, DStarLiteSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(params.at("diagonal_cost").get<double>(), 2.0);
   EXPECT_EQ(params.at("rhs_after_obstacle"), "infinity");
   EXPECT_EQ(params.at("tie_breaking"), "authors");
+  EXPECT_EQ(params.at("link_cost"), "both_cells");
   const auto defaults = make_replanner("dstarlite")->parameters();
   EXPECT_EQ(defaults.at("diagonal_cost").get<double>(), std::sqrt(2.0));
   EXPECT_EQ(defaults.at("rhs_after_obstacle"), "best_successor");
   EXPECT_EQ(defaults.at("queue_order"), "cell_index");
+  EXPECT_EQ(defaults.at("link_cost"), "entered_cell");
 }
 
 // The authors' RRA* (RRA.py): diagonal moves cost 1 (linkCostGrabber), repairs only when the next
@@ -230,16 +254,19 @@ TEST(AuthorsMode, RraStarSwitchesAreCheckedAndRecorded) {
 }
 
 // The authors' URD* (URD.py): their u(s) and gamma measured from the original start (or the last
-// reset); their tree: eps never in the priority, every reached cell in the tree, a backward step
-// charged with the robot-side cell's 1 - M; the tree taken as built (rhs = g, nothing queued);
-// D* Lite repairs and the robot's moves on step costs only (1, 1.1, obstacles infinite), rhs to
-// infinity after an obstacle, their keys and move order, no bound on re-expansions; resets on
-// their two-step oscillation test only. Their sensor writes only obstacles, 500 rays.
+// reset); their tree: eps never in the priority (8 passes from 6.2 in the first tree; their eps is
+// never restored, so a tree rebuilt at a reset is one pass), every reached cell in the tree, a
+// backward step charged with the robot-side cell's 1 - M; the tree taken as built (rhs = g,
+// nothing queued); D* Lite repairs and the robot's moves on step costs only (1, 1.1, obstacles
+// infinite), rhs to infinity after an obstacle, their keys and move order, no bound on
+// re-expansions; resets on their two-step oscillation test only. Their sensor writes only
+// obstacles, 500 rays.
 const nlohmann::json kUrdStarAuthors = {
     {"heuristic", "authors"},          {"heuristic_origin", "start"},   {"stall_steps", 0},
     {"reset_rule", "authors"},         {"rhs_after_obstacle", "infinity"}, {"tie_breaking", "authors"},
     {"bounded_reexpansion", false},    {"tree_seed", "as_built"},       {"repair_costs", "steps"},
-    {"tree_cells", "reached"},         {"tree_step_cost", "reached_cell"}, {"epsilon0", 1.0}};
+    {"tree_cells", "reached"},         {"tree_step_cost", "reached_cell"}, {"tree_passes", "authors"},
+    {"tree_schedule", "first_tree"}};
 
 SimulationOptions urd_authors_sensor() {
   SimulationOptions o = authors_sensor(500);
@@ -248,12 +275,8 @@ SimulationOptions urd_authors_sensor() {
   return o;
 }
 
-// Closest match reached: the same number of cells (402) and the same length, with 393 of the 402
-// trajectory cells equal (from cell 34 on, runs of equally long straight/diagonal orders differ,
-// the queue's order among equal keys as for D* Lite). Open: their pass loop reads as 8 passes
-// (eps counts down from 6.2 while the priority stays g + d - 1000 M), which is
-// tree_passes = "authors"; that gives the same first 197 cells but ends at 368 cells (-8.5 %).
-// A single pass (epsilon0 = 1), as here, matches their totals; docs/deviations.md.
+// Reached: their trajectory cell for cell (402 cells, length 461.061); 356 replans against their
+// 355 (not explained; within 1 %).
 TEST(AuthorsMode, UrdStarMatchesTheAuthorsTraverse) {
   URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
   const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "URD");
@@ -265,15 +288,30 @@ TEST(AuthorsMode, UrdStarMatchesTheAuthorsTraverse) {
   report("urdstar authors", t, *ref, ref_path->size());
   show_divergence(t, *ref_path, p.truth);
   ASSERT_TRUE(t.result.reached_goal) << t.result.failure;
-  const double cells = static_cast<double>(ref_path->size()), length = ref->at("path_length").get<double>();
-  EXPECT_NEAR(static_cast<double>(t.result.path.size()), cells, 0.01 * cells);
-  EXPECT_NEAR(t.length, length, 0.01 * length);
+  EXPECT_EQ(t.result.path, *ref_path);
+  EXPECT_NEAR(t.length, ref->at("path_length").get<double>(), 1e-6);
   const double replans = ref->at("replans").get<double>();
   EXPECT_NEAR(static_cast<double>(t.result.replans), replans, 0.01 * replans);
-  EXPECT_GE(t.first_difference, 30u);
-  std::size_t equal = 0;
-  for (std::size_t i = 0; i < std::min(t.result.path.size(), ref_path->size()); ++i) equal += t.result.path[i] == (*ref_path)[i] ? 1 : 0;
-  EXPECT_GE(static_cast<double>(equal), 0.95 * cells);
+}
+
+// Their pass schedule decides it: one pass in every tree (epsilon0 = 1, the closest match before)
+// gives the same totals with 9 cells different; the 8 passes in every tree part after 197 cells.
+TEST(AuthorsMode, UrdStarMatchNeedsTheirPassSchedule) {
+  URABENCH_REQUIRE_AUTHORS(p, "23429080_15", kDynamicStart, kDynamicGoal);
+  const auto ref = urabench::testing::load_authors_output("23429080_15", "dynamic", "URD");
+  const auto ref_path = urabench::testing::load_authors_path("23429080_15", "dynamic", "URD");
+  ASSERT_TRUE(ref && ref_path);
+  nlohmann::json one_pass = kUrdStarAuthors, every_tree = kUrdStarAuthors;
+  one_pass["tree_schedule"] = "every_tree";
+  one_pass["epsilon0"] = 1.0;
+  every_tree["tree_schedule"] = "every_tree";
+  const Traverse one = run(p, "urdstar", one_pass, *ref_path, urd_authors_sensor());
+  const Traverse eight = run(p, "urdstar", every_tree, *ref_path, urd_authors_sensor());
+  report("urdstar one pass per tree", one, *ref, ref_path->size());
+  report("urdstar 8 passes per tree", eight, *ref, ref_path->size());
+  EXPECT_NE(one.result.path, *ref_path);
+  EXPECT_NE(eight.result.path, *ref_path);
+  EXPECT_LT(eight.first_difference, ref_path->size());
 }
 
 // The paper's reading, and the authors' mode with the paper's tree (real ARA* passes), stay far
@@ -285,7 +323,8 @@ TEST(AuthorsMode, UrdStarPaperReadingDiffersFromTheAuthors) {
   ASSERT_TRUE(ref && ref_path);
   const double length = ref->at("path_length").get<double>();
   nlohmann::json ara_tree = kUrdStarAuthors;
-  ara_tree.erase("epsilon0");
+  ara_tree["tree_passes"] = "ara";
+  ara_tree["tree_schedule"] = "every_tree";
   for (const auto& [what, params, options] : {std::tuple{"paper", nlohmann::json::object(), SimulationOptions{}},
                                               std::tuple{"authors, ARA* tree", ara_tree, urd_authors_sensor()}}) {
     const Traverse t = run(p, "urdstar", params, *ref_path, options);
@@ -297,7 +336,8 @@ TEST(AuthorsMode, UrdStarPaperReadingDiffersFromTheAuthors) {
 TEST(AuthorsMode, UrdStarSwitchesAreCheckedAndRecorded) {
   for (const auto& [key, bad] : std::vector<std::pair<std::string, std::string>>{
            {"heuristic_origin", "goal"}, {"reset_rule", "never"}, {"tree_seed", "none"}, {"repair_costs", "free"},
-           {"tree_passes", "many"}, {"tree_cells", "all"}, {"tree_step_cost", "both"}, {"rhs_after_obstacle", "zero"}}) {
+           {"tree_passes", "many"}, {"tree_cells", "all"}, {"tree_step_cost", "both"}, {"rhs_after_obstacle", "zero"},
+           {"tree_schedule", "once"}}) {
     EXPECT_THROW(make_replanner("urdstar", {{key, bad}}), core::InputError) << key;
   }
   EXPECT_THROW(make_replanner("urdstar", {{"repair_costs", "steps"}, {"straight_step", 2.0}}), core::InputError);
@@ -309,6 +349,7 @@ TEST(AuthorsMode, UrdStarSwitchesAreCheckedAndRecorded) {
   EXPECT_EQ(defaults.at("tree_seed"), "repaired");
   EXPECT_EQ(defaults.at("repair_costs"), "belief");
   EXPECT_EQ(defaults.at("tree_passes"), "ara");
+  EXPECT_EQ(defaults.at("tree_schedule"), "every_tree");
   EXPECT_EQ(defaults.at("tree_cells"), "expanded");
   EXPECT_EQ(defaults.at("tree_step_cost"), "entered_cell");
 }
