@@ -8,20 +8,6 @@
 #include "urabench/core/fnv1a.hpp"
 
 namespace urabench::analysis {
-namespace {
-
-std::uint64_t mix(std::uint64_t h, std::string_view s) { return core::fnv1a_field(h, s); }
-
-std::uint64_t splitmix64(std::uint64_t h) {
-  h ^= h >> 30;
-  h *= 0xbf58476d1ce4e5b9ull;
-  h ^= h >> 27;
-  h *= 0x94d049bb133111ebull;
-  return h ^ (h >> 31);
-}
-
-}  // namespace
-
 std::vector<Record> sorted_by_key(std::vector<Record> records) {
   struct Keyed {
     std::string key;
@@ -42,8 +28,7 @@ std::vector<Record> sorted_by_key(std::vector<Record> records) {
 
 std::uint64_t cell_seed(std::uint64_t experiment_seed, std::string_view kind, std::string_view dataset,
                         std::string_view planner, std::string_view metric) {
-  std::uint64_t h = core::kRunHashBasis ^ (experiment_seed * 0x9E3779B97F4A7C15ull);
-  return splitmix64(mix(mix(mix(mix(h, kind), dataset), planner), metric));
+  return core::seed_from_fields(experiment_seed, {kind, dataset, planner, metric});
 }
 
 std::uint64_t table_seed_from_manifest(const nlohmann::json& manifest) {

@@ -94,8 +94,6 @@ bool prepare_directory(const RunDirectory& dir, const RunOptions& options, const
   return manifest->value("save_paths", false);
 }
 
-std::uint64_t mix(std::uint64_t h, const std::string& s) { return core::fnv1a_field(h, s); }
-
 // All problems of one image, with the image's record; maps are loaded once per image.
 struct ImageWork {
   datasets::ImageRecord image;
@@ -132,14 +130,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
 
 std::uint64_t case_seed(std::uint64_t run_seed, const std::string& a, const std::string& b, const std::string& c,
                         const std::string& d) {
-  std::uint64_t h = core::kRunHashBasis ^ (run_seed * 0x9E3779B97F4A7C15ull);
-  h = mix(mix(mix(mix(h, a), b), c), d);
-  // splitmix64 finaliser for well-spread bits
-  h ^= h >> 30;
-  h *= 0xbf58476d1ce4e5b9ull;
-  h ^= h >> 27;
-  h *= 0x94d049bb133111ebull;
-  return h ^ (h >> 31);
+  return core::seed_from_fields(run_seed, {a, b, c, d});
 }
 
 std::uint64_t estimate_run_bytes(std::uint64_t cells, std::size_t planners, int threads) {

@@ -98,6 +98,9 @@ TEST(TableOrder, EveryCellAndMetricHasItsOwnStream) {
     }
   }
   EXPECT_EQ(seeds.size(), 2u * 2u * 2u * 5u);
+  // Pinned (an independent Python transcription of FNV-1a + splitmix64 gives the same value): the
+  // bootstrap intervals of every existing table depend on it.
+  EXPECT_EQ(cell_seed(7, "static", "mrd", "astar", "expanded"), 2623540623941910629ull);
   EXPECT_NE(cell_seed(7, "static", "mrd", "astar", "expanded"), cell_seed(8, "static", "mrd", "astar", "expanded"));
   // The parts are separated: moving a character from one part to the next gives another seed.
   EXPECT_NE(cell_seed(7, "static", "mrd", "ab", "c"), cell_seed(7, "static", "mrd", "a", "bc"));

@@ -29,5 +29,18 @@ TEST(Fnv1a, RunHashBasisKeepsTheHashesOfExistingRuns) {
   EXPECT_EQ(fnv1a_field(fnv1a_field(kRunHashBasis, "a"), "bc"), 0x33b43574e9506a95ull);
 }
 
+// Pinned to values of existing runs: 6850402803676886073 is the case seed that experiments/quick.toml
+// (seed 7) recorded for synthetic/test/synthetic-000 before case_seed and cell_seed shared this
+// helper; both values were also recomputed by an independent Python transcription of FNV-1a and
+// splitmix64. A change here would change every run's maps and every table's bootstrap intervals.
+TEST(Fnv1a, SeedFromFieldsKeepsTheSeedsOfExistingRuns) {
+  EXPECT_EQ(seed_from_fields(7, {"synthetic", "test", "synthetic-000", ""}), 6850402803676886073ull);
+  EXPECT_EQ(seed_from_fields(7, {"static", "mrd", "astar", "expanded"}), 2623540623941910629ull);
+  EXPECT_NE(seed_from_fields(7, {"synthetic", "test", "synthetic-000"}),
+            seed_from_fields(7, {"synthetic", "test", "synthetic-000", ""}));  // an empty field counts
+  EXPECT_NE(seed_from_fields(7, {"ab", "c"}), seed_from_fields(7, {"a", "bc"}));
+  EXPECT_NE(seed_from_fields(7, {"a"}), seed_from_fields(8, {"a"}));
+}
+
 }  // namespace
 }  // namespace urabench::core

@@ -3,6 +3,7 @@
 // (std::hash is not stable across libraries or runs). One byte at a time: h = (h ^ byte) * prime.
 // Incremental: hashing a, then b from the result, equals hashing a + b.
 #include <cstdint>
+#include <initializer_list>
 #include <string_view>
 
 namespace urabench::core {
@@ -25,6 +26,21 @@ constexpr std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = kFnv1aOf
 // contains), so that ("ab", "c") and ("a", "bc") hash apart.
 constexpr std::uint64_t fnv1a_field(std::uint64_t h, std::string_view field) noexcept {
   return fnv1a("\xff", fnv1a(field, h));
+}
+
+// A stable 64-bit seed from a run seed and the names of what it seeds (a case: dataset, split,
+// image...; a table cell: kind, dataset, planner, metric): the run hash basis mixed with the
+// scrambled run seed, then each name as an FNV-1a field, then splitmix64's finaliser so that
+// neighbouring names give well-spread bits. The values are part of every run's records and tables
+// (case seeds, bootstrap seeds): do not change them.
+constexpr std::uint64_t seed_from_fields(std::uint64_t seed, std::initializer_list<std::string_view> fields) noexcept {
+  std::uint64_t h = kRunHashBasis ^ (seed * 0x9E3779B97F4A7C15ull);
+  for (const std::string_view f : fields) h = fnv1a_field(h, f);
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebull;
+  return h ^ (h >> 31);
 }
 
 static_assert(fnv1a("") == kFnv1aOffsetBasis);
