@@ -1,6 +1,6 @@
 urabench_library(core
   SOURCES src/grid.cpp src/npy.cpp src/map_io.cpp src/module.cpp src/image_codecs.cpp src/file_write.cpp
-          src/input_file.cpp src/image_file.cpp
+          src/input_file.cpp src/image_file.cpp src/json_file.cpp src/csv_file.cpp
   DEPS opencv_core opencv_imgproc fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE_DEPS ${CMAKE_DL_LIBS} JPEG::JPEG)
 target_include_directories(urabench_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -8,6 +8,7 @@
 #include "urabench/analysis/record_schema.hpp"
 #include "urabench/core/error.hpp"
 #include "urabench/core/input_file.hpp"
+#include "urabench/core/json_file.hpp"
 #include "urabench/core/param_range.hpp"
 
 namespace urabench::analysis {
@@ -195,14 +196,15 @@ NumberedRecords read_numbered(const std::string& path, bool* truncated_tail) {
   NumberedRecords out;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
-    const auto j = nlohmann::json::parse(lines[i], nullptr, false);
-    if (j.is_discarded()) {
-      if (i + 1 == lines.size()) {  // a crash mid-write leaves at most one partial last line
-        if (truncated_tail) *truncated_tail = true;
-        break;
-      }
-      throw core::InputError(fmt::format("{}:{}: not a JSON record", path, i + 1));
+    // A crash mid-write leaves at most one partial last line; any other line must be JSON.
+    const bool last = i + 1 == lines.size();
+    const std::optional<nlohmann::json> parsed =
+        last ? core::try_parse_json(lines[i]) : std::optional(core::parse_json_line(lines[i], path, i + 1, "record"));
+    if (!parsed) {
+      if (truncated_tail) *truncated_tail = true;
+      break;
     }
+    const nlohmann::json& j = *parsed;
     try {
       out.records.push_back(record_from_json(j));
       out.lines.push_back(i + 1);

@@ -11,6 +11,7 @@
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
 #include "urabench/core/input_file.hpp"
+#include "urabench/core/json_file.hpp"
 #include "urabench/core/param_range.hpp"
 #include "urabench/datasets/movingai.hpp"
 
@@ -219,9 +220,7 @@ Experiment load_experiment(const std::filesystem::path& file) {
   }
   json j;
   if (file.extension() == ".json") {
-    std::ifstream in = core::open_input_file(file, std::ios::in);
-    j = json::parse(in, nullptr, false);
-    if (j.is_discarded()) throw InputError(fmt::format("{}: not valid JSON", file.string()));
+    j = core::read_json_file(file);
   } else {
     try {
       const toml::table t = toml::parse_file(file.string());

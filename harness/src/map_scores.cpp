@@ -4,11 +4,10 @@
 #include <fmt/format.h>
 #include <oneapi/tbb/parallel_for.h>
 
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <tuple>
 
+#include "urabench/core/csv_file.hpp"
 #include "urabench/core/error.hpp"
 #include "urabench/datasets/dataset.hpp"
 #include "urabench/datasets/probability_source.hpp"
@@ -178,26 +177,11 @@ std::string map_scores_csv(const std::vector<MapScore>& scores) {
 }
 
 std::vector<MapScore> read_map_scores_csv(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: cannot read", file.string()));
-  std::string line;
-  if (!std::getline(in, line) || line != kHeader) {
-    throw InputError(fmt::format("{}:1: not a map scores file (expected the header '{}')", file.string(), kHeader));
-  }
+  const auto csv = core::CsvFile::read(file, kHeader, "map scores file");
   std::vector<MapScore> out;
-  for (int n = 2; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
-    if (f.size() != 10) throw InputError(fmt::format("{}:{}: expected 10 fields, got {}", file.string(), n, f.size()));
-    try {
-      MapScore s{f[0], f[1], f[2], std::stoi(f[3]), std::stoi(f[4]), std::stod(f[5]),
-                 std::stod(f[6]), std::stod(f[7]), std::stod(f[8]), std::stod(f[9]), {}};
-      out.push_back(std::move(s));
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("{}:{}: a number field is not a number", file.string(), n));
-    }
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    out.push_back({csv.text(r, 0), csv.text(r, 1), csv.text(r, 2), csv.integer(r, 3), csv.integer(r, 4), csv.number(r, 5),
+                   csv.number(r, 6), csv.number(r, 7), csv.number(r, 8), csv.number(r, 9), {}});
   }
   return out;
 }

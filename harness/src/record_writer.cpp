@@ -7,6 +7,7 @@
 
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/core/json_file.hpp"
 
 namespace urabench::harness {
 namespace fs = std::filesystem;
@@ -29,9 +30,9 @@ void keep_finished_paths(const fs::path& file, const std::set<std::string>& done
   std::set<std::string> kept;
   std::string text, line;
   while (std::getline(in, line)) {
-    const auto j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("key") || !j["key"].is_string()) continue;
-    const std::string key = j["key"].get<std::string>();
+    const auto j = core::try_parse_json(line);
+    if (!j || !j->is_object() || !j->contains("key") || !(*j)["key"].is_string()) continue;
+    const std::string key = (*j)["key"].get<std::string>();
     if (done.contains(key) && kept.insert(key).second) text += line + "\n";
   }
   core::write_file_atomic(file, text);

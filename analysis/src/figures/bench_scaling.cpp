@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "urabench/core/error.hpp"
+#include "urabench/core/json_file.hpp"
 
 namespace urabench::analysis::figures {
 namespace {
@@ -122,10 +123,7 @@ std::vector<ScalingSeries> scaling_series(const nlohmann::json& document) {
 }
 
 std::vector<ScalingSeries> read_scaling_series(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw core::InputError(fmt::format("{}: cannot open benchmark JSON", file.string()));
-  const auto j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded()) throw core::InputError(fmt::format("{}: not JSON", file.string()));
+  const auto j = core::read_json_file(file, "benchmark output");
   try {
     return scaling_series(j);
   } catch (const core::InputError& e) {

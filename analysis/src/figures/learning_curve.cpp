@@ -3,11 +3,9 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
 #include <map>
-#include <sstream>
 
-#include "urabench/core/error.hpp"
+#include "urabench/core/csv_file.hpp"
 
 namespace urabench::analysis::figures {
 namespace {
@@ -23,31 +21,10 @@ std::string member_name(const std::string& member) {
 }  // namespace
 
 std::vector<LearningCurvePoint> read_learning_curve_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw core::InputError(fmt::format("{}: cannot read", file.string()));
-  std::string line;
-  if (!std::getline(in, line) || line != kHeader) {
-    throw core::InputError(fmt::format("{}:1: not a learning curve (expected the header '{}')", file.string(), kHeader));
-  }
+  const auto csv = core::CsvFile::read(file, kHeader, "learning curve");
   std::vector<LearningCurvePoint> out;
-  for (int n = 2; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
-    if (f.size() != 7) throw core::InputError(fmt::format("{}:{}: expected 7 fields, got {}", file.string(), n, f.size()));
-    try {
-      std::size_t used = 0;
-      LearningCurvePoint p{f[0], std::stoi(f[1], &used), 0, 0};
-      if (used != f[1].size()) throw std::invalid_argument("epoch");
-      p.loss = std::stod(f[2], &used);
-      if (used != f[2].size()) throw std::invalid_argument("loss");
-      p.val_iou = std::stod(f[4], &used);
-      if (used != f[4].size()) throw std::invalid_argument("val_iou");
-      out.push_back(std::move(p));
-    } catch (const std::exception&) {
-      throw core::InputError(fmt::format("{}:{}: epoch, loss and val_iou must be numbers", file.string(), n));
-    }
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
+    out.push_back({csv.text(r, 0), csv.integer(r, 1), csv.number(r, 2), csv.number(r, 4)});
   }
   return out;
 }

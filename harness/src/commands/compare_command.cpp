@@ -20,6 +20,7 @@
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/input_file.hpp"
+#include "urabench/core/json_file.hpp"
 #include "urabench/harness/commands.hpp"
 
 namespace urabench::harness {
@@ -77,12 +78,7 @@ std::map<std::string, Run> read_runs(const std::string& file, const std::set<std
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw core::InputError(fmt::format("{}: empty file", file));
   // Google Benchmark writes NaN / inf (a "cv" aggregate of a zero counter), which JSON lacks.
   static const std::regex non_finite(R"(:\s*-?(NaN|nan|inf|Infinity)\b)");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(std::regex_replace(text, non_finite, ": null"));
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(fmt::format("{}: not JSON ({})", file, e.what()));
-  }
+  const nlohmann::json j = core::parse_json(std::regex_replace(text, non_finite, ": null"), file, "benchmark output");
   if (!j.contains("benchmarks") || !j["benchmarks"].is_array()) {
     throw core::InputError(fmt::format("{}: no \"benchmarks\" array (run with --benchmark_format=json)", file));
   }

@@ -13,6 +13,7 @@
 #include "urabench/analysis/tables.hpp"
 #include "urabench/core/error.hpp"
 #include "urabench/core/file_write.hpp"
+#include "urabench/core/json_file.hpp"
 #include "urabench/harness/commands.hpp"
 #include "urabench/harness/experiment.hpp"
 #include "urabench/harness/experiment_identity.hpp"
@@ -125,9 +126,7 @@ TableInputs table_inputs(const std::filesystem::path& dir) {
     fmt::print(stderr, "tables: no {}; bootstrap intervals use the default seed {}\n", file.string(), in.seed);
     return in;
   }
-  std::ifstream stream(file);
-  const auto manifest = nlohmann::json::parse(stream, nullptr, false);
-  if (manifest.is_discarded()) throw core::InputError(fmt::format("{}: not valid JSON", file.string()));
+  const auto manifest = core::read_json_file(file, "run manifest");
   try {
     in.seed = analysis::table_seed_from_manifest(manifest);
   } catch (const core::InputError& e) {
@@ -178,11 +177,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     const std::filesystem::path d = mo->dir;
     nlohmann::json source;
     if (!mo->source.empty()) {
-      try {
-        source = nlohmann::json::parse(mo->source);
-      } catch (const nlohmann::json::parse_error& e) {
-        throw core::InputError(fmt::format("--source: not JSON: {}", e.what()));
-      }
+      source = core::parse_json(mo->source, "--source");
       if (!source.is_object()) throw core::InputError("--source: expected a JSON object, e.g. {\"type\": \"simulated\"}");
       if (mo->out.empty()) throw core::InputError("--source needs --out: the run's own map scores are not replaced by another source's");
     }
