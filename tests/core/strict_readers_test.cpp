@@ -56,6 +56,11 @@ TEST_F(StrictReaders, BadJsonLineNamesFileAndLine) {
   EXPECT_EQ(parse_json_line("{\"k\": 1}", "runs/a/paths.jsonl", 3).at("k").get<int>(), 1);
   const std::string m = message_of([] { (void)parse_json_line("{\"k\": ", "runs/a/records.jsonl", 7, "record"); });
   EXPECT_EQ(m.rfind("runs/a/records.jsonl:7: not a JSON record (", 0), 0u) << m;
+  // A number JSON cannot hold (nlohmann throws out_of_range, not parse_error) is refused the same way.
+  const std::string overflow = message_of([] { (void)parse_json_line("{\"k\": 1e999}", "r.jsonl", 2, "record"); });
+  EXPECT_EQ(overflow.rfind("r.jsonl:2: not a JSON record (", 0), 0u) << overflow;
+  EXPECT_NE(overflow.find("1e999"), std::string::npos) << overflow;
+  EXPECT_FALSE(try_parse_json("{\"k\": 1e999}"));
   EXPECT_FALSE(try_parse_json("{\"k\": "));
   ASSERT_TRUE(try_parse_json("[1]"));
   EXPECT_EQ(try_parse_json("[1]")->at(0).get<int>(), 1);
