@@ -1,6 +1,7 @@
 urabench_library(harness
   SOURCES src/cli_parse.cpp src/planning_input.cpp src/experiment.cpp src/record_writer.cpp src/progress.cpp
           src/manifest.cpp src/run_directory.cpp src/experiment_identity.cpp src/movingai_cases.cpp src/case_runners.cpp src/replanner_cases.cpp src/runner.cpp src/merge.cpp src/map_scores.cpp src/sweep.cpp
+          src/case_replay.cpp src/run_figures.cpp
           src/commands/plan_command.cpp src/commands/run_command.cpp
           src/commands/synth_command.cpp src/commands/problems_command.cpp
           src/commands/figures_command.cpp

@@ -12,6 +12,7 @@
 #include "urabench/core/error.hpp"
 #include "urabench/core/file_write.hpp"
 #include "urabench/core/fnv1a.hpp"
+#include "urabench/core/json_file.hpp"
 #include "urabench/harness/experiment.hpp"
 #include "urabench/harness/experiment_identity.hpp"
 #include "urabench/harness/manifest.hpp"
@@ -37,23 +38,10 @@ struct Part {
   std::vector<Record> records;
 };
 
-json read_manifest(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw InputError(fmt::format("{}: not a directory", dir.string()));
-  const fs::path file = RunDirectory(dir).manifest();
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: no manifest.json (not an output directory of `urabench run`)", dir.string()));
-  json j = json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) throw InputError(fmt::format("{}: not a JSON object", file.string()));
-  if (!j.contains("experiment") || !j.at("experiment").is_object()) {
-    throw InputError(fmt::format("{}: manifest has no 'experiment' object", file.string()));
-  }
-  return j;
-}
-
 Part read_part(const fs::path& dir) {
   Part p;
   p.dir = dir;
-  p.manifest = read_manifest(dir);
+  p.manifest = RunDirectory(dir).read_run_manifest();
   const fs::path file = RunDirectory(dir).manifest();
   const json shard = p.manifest.value("shard", json());
   if (!shard.is_array() || shard.size() != 2 || !shard[0].is_number_integer() || !shard[1].is_number_integer() ||
@@ -135,9 +123,9 @@ std::optional<std::string> merged_paths(const std::vector<Part>& parts, const st
     if (!in) return std::nullopt;
     std::string line;
     while (std::getline(in, line)) {
-      const json j = json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.is_object() || !j.contains("key") || !j["key"].is_string()) continue;  // a cut line
-      const std::string key = j["key"].get<std::string>();
+      const auto j = core::try_parse_json(line);
+      if (!j || !j->is_object() || !j->contains("key") || !(*j)["key"].is_string()) continue;  // a cut line
+      const std::string key = (*j)["key"].get<std::string>();
       if (keys.contains(key)) lines.emplace(key, line);
     }
   }

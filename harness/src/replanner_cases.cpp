@@ -12,7 +12,6 @@
 #include "urabench/replanning/simulate.hpp"
 
 namespace urabench::harness {
-namespace {
 
 replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
   replanning::SimulationOptions o;
@@ -38,8 +37,6 @@ replanning::SimulationOptions simulation_options(const nlohmann::json& j) {
   o.sensor_obstacles_only = writes == "obstacles";
   return o;
 }
-
-}  // namespace
 
 nlohmann::json effective_simulation(const nlohmann::json& simulation) {
   const replanning::SimulationOptions o = simulation_options(simulation);

@@ -17,6 +17,8 @@
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/file_write.hpp"
+#include "urabench/core/input_file.hpp"
+#include "urabench/core/json_file.hpp"
 
 namespace urabench::harness {
 namespace {
@@ -72,10 +74,10 @@ std::string describe_holder(int fd) {
     text.append(buf.data(), static_cast<std::size_t>(n));
     at += n;
   }
-  const auto j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) return "another process (it has not written its name yet)";
-  return fmt::format("pid {} on host {} since {}: {}", j.value("pid", 0), j.value("host", std::string("?")),
-                     j.value("since", std::string("?")), j.value("command", std::string("?")));
+  const auto j = core::try_parse_json(text);
+  if (!j || !j->is_object()) return "another process (it has not written its name yet)";
+  return fmt::format("pid {} on host {} since {}: {}", j->value("pid", 0), j->value("host", std::string("?")),
+                     j->value("since", std::string("?")), j->value("command", std::string("?")));
 }
 
 }  // namespace
@@ -91,11 +93,40 @@ bool RunDirectory::holds_run() const {
 std::optional<nlohmann::json> RunDirectory::read_manifest() const {
   std::error_code ec;
   if (!fs::exists(manifest(), ec)) return std::nullopt;
-  std::ifstream in(manifest());
-  if (!in) throw InputError(fmt::format("{}: cannot read", manifest().string()));
-  auto j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) throw InputError(fmt::format("{}: not a JSON object", manifest().string()));
+  auto j = core::read_json_file(manifest(), "run manifest");
+  if (!j.is_object()) throw InputError(fmt::format("{}: not a JSON object", manifest().string()));
   return j;
+}
+
+nlohmann::json RunDirectory::read_run_manifest() const {
+  if (!fs::is_directory(dir_)) throw InputError(fmt::format("{}: not a directory", dir_.string()));
+  auto j = read_manifest();
+  if (!j) throw InputError(fmt::format("{}: no manifest.json (not an output directory of `urabench run`)", dir_.string()));
+  if (!j->contains("experiment") || !j->at("experiment").is_object()) {
+    throw InputError(fmt::format("{}: manifest has no 'experiment' object", manifest().string()));
+  }
+  return std::move(*j);
+}
+
+std::optional<std::map<std::string, std::vector<core::Cell>>> RunDirectory::read_paths() const {
+  std::error_code ec;
+  if (!fs::exists(paths(), ec)) return std::nullopt;
+  std::map<std::string, std::vector<core::Cell>> out;
+  std::istringstream in(core::read_input_file(paths()));
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const auto j = core::try_parse_json(line);
+    if (!j) continue;  // a line cut short by a crash, as in records.jsonl
+    try {
+      std::vector<core::Cell> path;
+      for (const auto& p : j->at("path")) path.push_back({p.at(0).get<int>(), p.at(1).get<int>()});
+      out[j->at("key").get<std::string>()] = std::move(path);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(fmt::format("{}:{}: malformed path line: {}", paths().string(), n, e.what()));
+    }
+  }
+  return out;
 }
 
 void RunDirectory::write_manifest(const nlohmann::json& manifest_json) const {

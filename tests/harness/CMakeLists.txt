@@ -60,3 +60,9 @@ urabench_test(test_soak
   DEPS urabench::analysis)
 add_dependencies(test_soak urabench)
 target_compile_definitions(test_soak PRIVATE URABENCH_EXE="$<TARGET_FILE:urabench>")
+
+# CaseReplay (the replay behind `urabench figures`) against a run made in process.
+urabench_test(test_case_replay
+  SOURCES case_replay_test.cpp
+  DEPS urabench::harness urabench::analysis)
+target_compile_definitions(test_case_replay PRIVATE URABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,6 +16,7 @@
 
 namespace urabench::replanning {
 class Replanner;
+struct SimulationOptions;
 }
 
 namespace urabench::harness {
@@ -70,6 +71,9 @@ struct CaseOutcome {
 
 // The replanner half lives in replanner_cases.cpp, next to the replanning library.
 void append_replanner_blueprints(const Experiment& e, std::vector<PlannerBlueprint>& out);
+// The robot and sensor options of an experiment's [simulation] table (defaults for the keys it
+// lacks); throws core::InputError naming the key on an unknown key or a value out of range.
+replanning::SimulationOptions simulation_options(const nlohmann::json& simulation);
 // The robot and sensor options in effect (defaults + the experiment's [simulation]), as JSON.
 nlohmann::json effective_simulation(const nlohmann::json& simulation);
 CaseOutcome run_replanner_case(PlannerSet& planners, std::size_t planner_index, const CaseContext& context);

@@ -12,11 +12,14 @@
 // Files are appended only by the process that holds the lock, and rewritten (atomically) only while
 // no append to them is pending: a file another process appends to is never replaced.
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "urabench/core/cell.hpp"
 
 namespace urabench::harness {
 
@@ -39,7 +42,17 @@ class RunDirectory {
   bool holds_run() const;
   // The manifest, or nullopt when there is none; throws core::InputError when it is not a JSON object.
   std::optional<nlohmann::json> read_manifest() const;
+  // For the readers of a finished run (`merge`, `figures`): the manifest, which must exist and hold
+  // an "experiment" object. Throws core::InputError: "DIR: not a directory", "DIR: no manifest.json
+  // (not an output directory of `urabench run`)", "FILE: not a JSON run manifest (...)", "FILE:
+  // manifest has no 'experiment' object".
+  nlohmann::json read_run_manifest() const;
   void write_manifest(const nlohmann::json& manifest) const;  // atomic, checked
+  // The saved paths (paths.jsonl, written with --save-paths) by record key; nullopt when the run
+  // saved none. A line that is not JSON is skipped (a line cut short by a crash: its record was
+  // never written); a JSON line without a string "key" and a "path" of [x, y] cells is a
+  // core::InputError naming the file and line.
+  std::optional<std::map<std::string, std::vector<core::Cell>>> read_paths() const;
   // The files and folders of the layout that exist now (everything above but the lock), and the
   // temporaries (`NAME.tmpPID`) an interrupted atomic write can leave.
   std::vector<std::filesystem::path> existing_run_files() const;
