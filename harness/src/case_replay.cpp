@@ -15,7 +15,6 @@ namespace urabench::harness {
 CaseReplay::CaseReplay(const nlohmann::json& manifest, const std::filesystem::path& manifest_file,
                        const std::optional<std::filesystem::path>& data_root)
     : experiment_(parse_experiment(manifest.at("experiment"), manifest_file)),
-      blueprints_(make_blueprints(experiment_)),
       source_(datasets::make_probability_source(experiment_.source)),
       root_(datasets::data_root(data_root ? data_root : experiment_.data_root)),
       simulation_(simulation_options(experiment_.simulation)) {}
@@ -53,19 +52,22 @@ core::BinaryGrid CaseReplay::revealed_cells(const std::vector<core::Cell>& trave
 }
 
 std::optional<std::string> CaseReplay::first_static_label(const std::string& name) const {
-  for (const PlannerBlueprint& b : blueprints_) {
-    if (b.kind == PlannerKind::static_planner && b.name == name) return b.label;
+  for (const PlannerSpec& p : experiment_.planners) {
+    if (p.name == name) return p.label;
   }
   return std::nullopt;
 }
 
 planners::PlanResult CaseReplay::plan(const std::string& label, const analysis::Record& r,
                                       const core::ProbabilityGrid& probability) const {
+  if (!planners_) {
+    blueprints_ = make_blueprints(experiment_);
+    planners_ = std::make_unique<PlannerSet>(blueprints_);
+  }
   const auto it = std::find_if(blueprints_.begin(), blueprints_.end(), [&](const PlannerBlueprint& b) {
     return b.kind == PlannerKind::static_planner && b.label == label;
   });
   if (it == blueprints_.end()) throw core::InputError(fmt::format("the run has no static planner labelled '{}'", label));
-  if (!planners_) planners_ = std::make_unique<PlannerSet>(blueprints_);
   // The runner's case seed (runner.cpp); planners that do not sample ignore it.
   const planners::PlanningProblem problem{&probability, {r.start_x, r.start_y}, {r.goal_x, r.goal_y},
                                           case_seed(experiment_.seed, r.dataset, r.image, std::to_string(r.problem), label)};

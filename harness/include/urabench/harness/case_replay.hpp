@@ -57,7 +57,9 @@ class CaseReplay {
 
  private:
   Experiment experiment_;
-  std::vector<PlannerBlueprint> blueprints_;
+  // Built on the first plan(), so that drawing a run's maps and paths does not need every planner
+  // of the run to be available in this build (e.g. OMPL's).
+  mutable std::vector<PlannerBlueprint> blueprints_;
   std::unique_ptr<datasets::ProbabilitySource> source_;
   std::optional<std::filesystem::path> root_;  // as datasets::data_root resolves it
   replanning::SimulationOptions simulation_;
