@@ -23,6 +23,7 @@ include(cmake/Modules.cmake)
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(JPEG REQUIRED)  # libjpeg itself: its warnings (truncated or corrupt data) are errors to us
+find_package(PNG REQUIRED)   # libpng itself: PNGs are decoded without OpenCV's imgcodecs (core/png_file.hpp)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)

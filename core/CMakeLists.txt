@@ -1,8 +1,8 @@
 urabench_library(core
   SOURCES src/grid.cpp src/npy.cpp src/map_io.cpp src/module.cpp src/image_codecs.cpp src/file_write.cpp
-          src/input_file.cpp src/image_file.cpp
+          src/input_file.cpp src/image_file.cpp src/png_file.cpp
   DEPS opencv_core opencv_imgproc fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE_DEPS ${CMAKE_DL_LIBS} JPEG::JPEG)
+  PRIVATE_DEPS ${CMAKE_DL_LIBS} JPEG::JPEG PNG::PNG)
 target_include_directories(urabench_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 urabench_position_independent(urabench_core)
 set_source_files_properties(src/module.cpp PROPERTIES COMPILE_DEFINITIONS

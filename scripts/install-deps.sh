@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libopencv-dev libeigen3-dev libtbb-dev libfmt-dev libcli11-dev nlohmann-json3-dev
-  libjpeg-dev libtomlplusplus-dev libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
+  libjpeg-dev libpng-dev libtomlplusplus-dev libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
   time  # /usr/bin/time: max RSS in scripts/startup-bench.sh
 )
 # Optional extras, on by default: LibTorch for segmentation, OMPL for the RRT* baseline.

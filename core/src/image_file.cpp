@@ -9,12 +9,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
+#include <utility>
 
 #include <jpeglib.h>
 
 #include "urabench/core/error.hpp"
 #include "urabench/core/image_codecs.hpp"
 #include "urabench/core/input_file.hpp"
+#include "urabench/core/png_file.hpp"
 
 namespace urabench::core {
 namespace {
@@ -213,6 +216,11 @@ cv::Mat read_image_file(const std::filesystem::path& path, int flags) {
     if (const std::string warning = jpeg_check(data, bytes.size()); !warning.empty()) {
       throw InputError(fmt::format("{}: corrupt or truncated JPEG: {}", what, warning));
     }
+  }
+  // PNGs are decoded with libpng here, as cv::imread would decode them (core/png_file.hpp), so that
+  // reading one does not load the image-codec module and its ~140 libraries.
+  if (h.format == ImageFormat::png && png_flags_supported(flags)) {
+    if (std::optional<cv::Mat> m = decode_png(bytes, flags, what)) return std::move(*m);
   }
   cv::Mat m;
   try {

@@ -1,3 +1,3 @@
 urabench_test(test_core
-  SOURCES grid_test.cpp bresenham_test.cpp npy_test.cpp map_io_test.cpp fnv1a_test.cpp
-  DEPS urabench::core)
+  SOURCES grid_test.cpp bresenham_test.cpp npy_test.cpp map_io_test.cpp fnv1a_test.cpp png_file_test.cpp
+  DEPS urabench::core PNG::PNG)

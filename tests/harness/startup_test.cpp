@@ -1,6 +1,7 @@
 // The `urabench` executable loads LibTorch and OMPL only in the processes that need them: it does
 // not link either, and the parts that use them (`segment`, the `model` source, `ompl-rrtstar`) work
-// through modules loaded on demand, with a clear error when a module is missing.
+// through modules loaded on demand, with a clear error when a module is missing. PNGs are decoded
+// without OpenCV's imgcodecs; JPEGs and TIFFs load its module.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "support/run_cli.hpp"
@@ -105,8 +107,24 @@ TEST_F(Startup, CommandsWithoutHeavyLibrariesNeedNoModule) {
   EXPECT_TRUE(nlohmann::json::parse(r.out)["reached_goal"].get<bool>()) << r.out;
 }
 
-TEST_F(Startup, ImagesNeedTheImageCodecModule) {
+TEST_F(Startup, PngMapsNeedNoModule) {
+  // PNGs are decoded with libpng (core/png_file.hpp): a PNG probability map and ground truth plan
+  // with the modules hidden, and the dynamic loader never maps OpenCV's imgcodecs.
   const std::string args = "plan --prob " + (dir_ / "prob.png").string() + " --gt " + (dir_ / "gt.png").string() +
+                           " --grid 60 --start 5,5 --goal 50,40 --planner astar";
+  CommandRun r = run_hidden(args);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(r.out.substr(r.out.find('{')))["path_accuracy"].get<double>(), 100.0) << r.out;
+  r = run_urabench(args, "LD_DEBUG=files ");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(mentions(r.out, "libpng16")) << r.out;  // LD_DEBUG listed the libraries it opened
+  EXPECT_FALSE(mentions(r.out, "libopencv_imgcodecs")) << r.out;
+  EXPECT_FALSE(mentions(r.out, "urabench_imgcodecs_module")) << r.out;
+}
+
+TEST_F(Startup, JpegAndTiffNeedTheImageCodecModule) {
+  cv::imwrite((dir_ / "prob.tif").string(), cv::Mat(60, 60, CV_8U, cv::Scalar(230)));
+  const std::string args = "plan --prob " + (dir_ / "prob.tif").string() + " --gt " + (dir_ / "gt.png").string() +
                            " --grid 60 --start 5,5 --goal 50,40 --planner astar";
   CommandRun r = run_urabench(args);
   ASSERT_EQ(r.status, 0) << r.out;

@@ -9,6 +9,8 @@
 //  - treats libjpeg's warnings as errors: a truncated or corrupt JPEG decodes "successfully" with
 //    grey filler and only a warning on stderr, and as a ground truth it moved path accuracy from
 //    63.2 % to 93.6 %. (libpng and libtiff already fail on truncated data.)
+//  - decodes PNGs with libpng itself (core/png_file.hpp: the same pixels as cv::imread) and only
+//    JPEGs and TIFFs through OpenCV's image-codec module.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -39,7 +41,8 @@ ImageHeader read_image_header(const std::filesystem::path& path);
 // (their default, 2^30, is too high for us: decoding and converting costs ~20 bytes a pixel).
 std::uint64_t max_image_pixels();
 
-// cv::imread(path, flags) with the checks above; never returns an empty matrix.
+// cv::imread(path, flags) with the checks above; never returns an empty matrix. For a PNG, any
+// flags but the reduced-size and GDAL ones are decoded without loading the image-codec module.
 cv::Mat read_image_file(const std::filesystem::path& path, int flags);
 
 }  // namespace urabench::core
