@@ -18,3 +18,5 @@ urabench_fuzzer(config config_fuzzer.cpp urabench::harness)
 urabench_fuzzer(map_loader map_loader_fuzzer.cpp urabench::core)
 urabench_fuzzer(movingai_map movingai_map_fuzzer.cpp urabench::datasets)
 urabench_fuzzer(movingai_scen movingai_scen_fuzzer.cpp urabench::datasets)
+# Differential: libpng directly against OpenCV's decoder, which only this target links.
+urabench_fuzzer(png png_fuzzer.cpp urabench::core opencv_imgcodecs)

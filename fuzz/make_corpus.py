@@ -24,12 +24,17 @@ def npy(descr, shape, payload, fortran=False, version=1):
     return b"\x93NUMPY" + bytes([version, 0]) + length + header.encode() + payload
 
 
-def png(width, height, bit_depth, colour_type, rows):
-    def chunk(kind, body):
-        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+def png(width, height, bit_depth, colour_type, rows, extra=b"", interlace=0):
+    """rows: the filtered scanlines' pixel bytes (filter 0 is prepended), of every Adam7 pass in
+    order when interlace is 1; extra: chunks between IHDR and IDAT (png_chunk)."""
     raw = b"".join(b"\x00" + r for r in rows)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, bit_depth, colour_type, 0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+    return (b"\x89PNG\r\n\x1a\n"
+            + png_chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, bit_depth, colour_type, 0, 0, interlace))
+            + extra + png_chunk(b"IDAT", zlib.compress(raw)) + png_chunk(b"IEND", b""))
+
+
+def png_chunk(kind, body):
+    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
 
 
 def tiff_gray8(width, height, pixels):
@@ -92,6 +97,17 @@ put("map_loader", "grey_alpha.png", b"\x00" + png(2, 1, 8, 4, [bytes([10, 255, 2
 put("map_loader", "f4.npy", b"\x01" + npy("<f4", (2, 2), f4))
 put("map_loader", "grey8.tif", b"\x02" + tiff_gray8(2, 2, bytes([0, 255, 128, 7])))
 put("map_loader", "bmp24.bmp", b"\x04" + bmp_gray(3, 2))
+
+# PNG decoder, compared with OpenCV's (png_fuzzer.cpp): the first byte picks the imread flags
+put("png", "grey8.png", b"\x00" + grey)
+put("png", "grey16_colour.png", b"\x03" + png(2, 2, 16, 0, [b"\x00\x00\xff\xff", b"\x80\x00\x40\x00"]))
+put("png", "rgba16.png", b"\x00" + png(1, 1, 16, 6, [bytes(range(8))]))
+put("png", "grey1.png", b"\x02" + png(9, 1, 1, 0, [bytes([0b10110010, 0b10000000])]))
+put("png", "palette_trns.png", b"\x00" + png(3, 1, 2, 3, [bytes([0b00011011])],
+                                             png_chunk(b"PLTE", bytes(range(12))) + png_chunk(b"tRNS", bytes([0, 128]))))
+put("png", "rgb_trns_grey.png", b"\x01" + png(2, 1, 8, 2, [bytes([1, 2, 3, 9, 9, 9])], png_chunk(b"tRNS", b"\x00\x01\x00\x02\x00\x03")))
+# 2x2 Adam7: pass 1 holds (0,0), pass 6 (1,0), pass 7 the second row
+put("png", "interlaced.png", b"\x00" + png(2, 2, 8, 0, [b"\x10", b"\x20", b"\x30\x40"], interlace=1))
 
 # MovingAI maps and scenarios (the scenario target checks against a fixed 4x3 map named small.map)
 put("movingai_map", "every_terrain.map", b"type octile\nheight 3\nwidth 4\nmap\n.G@S\nOTW.\n....\n")

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 seconds=${URABENCH_FUZZ_SECONDS:-60}
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(npy problems_csv config map_loader movingai_map movingai_scen)
+[ ${#targets[@]} -gt 0 ] || targets=(npy problems_csv config map_loader movingai_map movingai_scen png)
 
 if ! command -v clang++ >/dev/null || ! ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
   echo "fuzz: installing clang and libFuzzer" >&2
