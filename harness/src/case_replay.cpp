@@ -30,7 +30,7 @@ datasets::ImageRecord CaseReplay::image(const std::string& dataset, const std::s
 }
 
 datasets::SceneMaps CaseReplay::load_maps(const datasets::ImageRecord& image, int width, int height) const {
-  return source_->load(image, width, height, case_seed(experiment_.seed, image.dataset, image.split, image.stem));
+  return source_->load(image, width, height, image_seed(experiment_.seed, image.dataset, image.split, image.stem));
 }
 
 core::BinaryGrid CaseReplay::revealed_cells(const std::vector<core::Cell>& traversed, const datasets::SceneMaps& maps) const {
@@ -70,7 +70,7 @@ planners::PlanResult CaseReplay::plan(const std::string& label, const analysis::
   if (it == blueprints_.end()) throw core::InputError(fmt::format("the run has no static planner labelled '{}'", label));
   // The runner's case seed (runner.cpp); planners that do not sample ignore it.
   const planners::PlanningProblem problem{&probability, {r.start_x, r.start_y}, {r.goal_x, r.goal_y},
-                                          case_seed(experiment_.seed, r.dataset, r.image, std::to_string(r.problem), label)};
+                                          planning_seed(experiment_.seed, r.dataset, r.image, r.problem, label)};
   return planners_->static_planner(static_cast<std::size_t>(it - blueprints_.begin())).plan(problem);
 }
 

@@ -100,7 +100,7 @@ std::vector<MapScore> score_maps(const datasets::ProbabilitySource& source, std:
     try {
       const MapScore& s = out[i];
       const datasets::SceneMaps maps =
-          source.load(records_of[i], s.grid_width, s.grid_height, case_seed(run_seed, s.dataset, s.split, s.image));
+          source.load(records_of[i], s.grid_width, s.grid_height, image_seed(run_seed, s.dataset, s.split, s.image));
       out[i] = score_one(maps, s, problems_of[i]);
     } catch (const std::exception& e) {
       errors[i] = fmt::format("{}/{}/{}: {}", out[i].dataset, out[i].split, out[i].image, e.what());

@@ -337,7 +337,7 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
     try {
       if (!maps) {
         maps = source->load(w->image, first.grid_width, first.grid_height,
-                            case_seed(e.seed, w->image.dataset, w->image.split, w->image.stem));
+                            image_seed(e.seed, w->image.dataset, w->image.split, w->image.stem));
       }
     } catch (const std::exception& ex) {
       load_error = ex.what();
@@ -351,7 +351,7 @@ RunSummary run_experiment(const Experiment& e, const RunOptions& options) {
       const datasets::Problem& p = w->problems[c.problem];
       const PlannerBlueprint& bp = blueprints[c.planner];
       CaseContext ctx{e, p, maps ? &*maps : nullptr, load_error, bp,
-                      case_seed(e.seed, p.dataset, p.image, std::to_string(p.id), bp.label)};
+                      planning_seed(e.seed, p.dataset, p.image, p.id, bp.label)};
       CaseOutcome out = run_case(planner_sets.local(), c.planner, ctx);
       if (!writer.append(out.record, save_paths ? &out.path : nullptr)) {
         not_run.fetch_add(1, std::memory_order_relaxed);

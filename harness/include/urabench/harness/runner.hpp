@@ -64,6 +64,16 @@ std::pair<int, int> parse_shard(const std::string& text);
 // Stable 64-bit seed for a case from its parts (does not depend on threads or order).
 std::uint64_t case_seed(std::uint64_t run_seed, const std::string& a, const std::string& b = "",
                         const std::string& c = "", const std::string& d = "");
+// The two seeds a run derives, named once so that every reader of a run (map scores, figures)
+// derives them as the runner does: an image's maps, and a planner's plan of one problem.
+inline std::uint64_t image_seed(std::uint64_t run_seed, const std::string& dataset, const std::string& split,
+                                const std::string& stem) {
+  return case_seed(run_seed, dataset, split, stem);
+}
+inline std::uint64_t planning_seed(std::uint64_t run_seed, const std::string& dataset, const std::string& image,
+                                   int problem, const std::string& planner_label) {
+  return case_seed(run_seed, dataset, image, std::to_string(problem), planner_label);
+}
 
 // Peak memory of a run, estimated before it starts: every worker holds one workspace per planner
 // (g, parent, heap position, stamp and heap entry: ~32 bytes per cell) and one image's maps
