@@ -23,7 +23,11 @@ CaseReplay::~CaseReplay() = default;
 
 datasets::ImageRecord CaseReplay::image(const std::string& dataset, const std::string& split, const std::string& stem) const {
   datasets::ImageRecord record{dataset, split, stem, {}, {}};
-  for (const auto& r : datasets::list_split(dataset, split, root_.value_or(std::filesystem::path{}))) {
+  auto it = listings_.find({dataset, split});
+  if (it == listings_.end()) {  // stored only once read: a listing that throws throws again next time
+    it = listings_.emplace(std::pair{dataset, split}, datasets::list_split(dataset, split, root_.value_or(std::filesystem::path{}))).first;
+  }
+  for (const auto& r : it->second) {
     if (r.stem == stem) record = r;
   }
   return record;

@@ -7,6 +7,7 @@
 // and no files here.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -64,6 +65,8 @@ class CaseReplay {
   std::optional<std::filesystem::path> root_;  // as datasets::data_root resolves it
   replanning::SimulationOptions simulation_;
   mutable std::unique_ptr<PlannerSet> planners_;  // built on the first plan()
+  // Each (dataset, split)'s listing, read on its first image() (figures ask for several images of one split).
+  mutable std::map<std::pair<std::string, std::string>, std::vector<datasets::ImageRecord>> listings_;
 };
 
 }  // namespace urabench::harness
