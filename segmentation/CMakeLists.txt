@@ -13,7 +13,7 @@ urabench_library(segmentation
     src/model_config.cpp src/rgb_image.cpp src/mrd_split.cpp src/augmentation.cpp src/metrics.cpp src/road_label_check.cpp
     src/segmentation_table.cpp src/ensemble.cpp src/prediction_cache.cpp src/model_source.cpp src/model_source_registration.cpp src/training_config.cpp src/batch_prediction.cpp
     # The translation units that include LibTorch:
-    src/resnet_encoder.cpp src/unet.cpp src/plain_unet.cpp src/deeplabv3plus.cpp src/segmentation_model.cpp
+    src/resnet_encoder.cpp src/unet.cpp src/plain_unet.cpp src/plain_encoder.cpp src/deeplabv3plus.cpp src/segmentation_model.cpp
     src/encoder_weights.cpp src/inference.cpp src/training.cpp
   DEPS urabench::core urabench::datasets opencv_core opencv_imgproc fmt::fmt
   # Private: the public headers do not include LibTorch, so its flags stay inside this folder.

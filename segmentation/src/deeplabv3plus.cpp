@@ -36,23 +36,34 @@ torch::Tensor AsppImpl::forward(torch::Tensor x) {
   return project_->forward(torch::cat(outs, 1));
 }
 
-DeepLabV3Plus::DeepLabV3Plus(int encoder_depth, int output_stride, const std::vector<int>& atrous_rates) {
-  encoder_ = register_module("encoder", ResNetEncoder(encoder_depth, output_stride));
-  const std::vector<int>& enc = encoder_->stage_channels();
-  aspp_ = register_module("aspp", Aspp(enc[4], kAsppChannels, atrous_rates));
-  low_level_ = register_module("low_level", conv_bn_relu(enc[1], kLowLevelChannels, 1));
+DeepLabV3Plus::DeepLabV3Plus(const ModelConfig& config) {
+  std::vector<int> enc;
+  int aspp_channels = kAsppChannels, low_level_channels = kLowLevelChannels;
+  if (config.encoder_depth == 0) {
+    plain_ = register_module("encoder", PlainEncoder(config.base_width, config.output_stride));
+    enc = plain_->stage_channels();
+    aspp_channels = 8 * config.base_width;
+    low_level_channels = 2 * config.base_width;
+    low_level_stage_ = 0;  // stride 2
+  } else {
+    resnet_ = register_module("encoder", ResNetEncoder(config.encoder_depth, config.output_stride));
+    enc = resnet_->stage_channels();
+  }
+  const int fuse_channels = config.encoder_depth == 0 ? 4 * config.base_width : kAsppChannels;
+  aspp_ = register_module("aspp", Aspp(enc[4], aspp_channels, config.atrous_rates));
+  low_level_ = register_module("low_level", conv_bn_relu(enc[low_level_stage_], low_level_channels, 1));
   // Two conv-BN-ReLU units, flattened (a Sequential cannot hold Sequentials).
   fuse_ = register_module("fuse", torch::nn::Sequential());
-  for (int in : {kAsppChannels + kLowLevelChannels, kAsppChannels}) {
-    const torch::nn::Sequential unit = conv_bn_relu(in, kAsppChannels);
+  for (int in : {aspp_channels + low_level_channels, fuse_channels}) {
+    const torch::nn::Sequential unit = conv_bn_relu(in, fuse_channels);
     for (const auto& m : *unit) fuse_->push_back(m);
   }
-  head_ = register_module("head", torch::nn::Conv2d(torch::nn::Conv2dOptions(kAsppChannels, kClasses, 1)));
+  head_ = register_module("head", torch::nn::Conv2d(torch::nn::Conv2dOptions(fuse_channels, kClasses, 1)));
 }
 
 torch::Tensor DeepLabV3Plus::forward(torch::Tensor x) {
-  const EncoderFeatures f = encoder_->forward(x);
-  const torch::Tensor& low = f.stages[1];  // stride 4
+  const EncoderFeatures f = resnet_ ? resnet_->forward(x) : plain_->forward(x);
+  const torch::Tensor& low = f.stages[low_level_stage_];  // stride 4 (ResNet) or 2 (plain)
   torch::Tensor y = resize_bilinear(aspp_->forward(f.stages[4]), low.size(2), low.size(3));
   y = fuse_->forward(torch::cat({y, low_level_->forward(low)}, 1));
   return resize_bilinear(head_(y), x.size(2), x.size(3));

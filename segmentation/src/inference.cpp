@@ -62,9 +62,22 @@ cv::Mat to_mat(const torch::Tensor& probability_hw) {
   return m;
 }
 
-cv::Mat predict_padded(SegmentationModel::Impl& impl, const cv::Mat& rgb) {
+// P(traversable) of a batch, (N, H, W); with `flips`, the mean over the four mirror images.
+torch::Tensor batch_probability(SegmentationNetwork& net, const torch::Tensor& batch, bool flips) {
+  if (!flips) return traversable_probability(net, batch);
+  torch::Tensor sum = traversable_probability(net, batch);
+  // Dimensions of the (N, 3, H, W) input; the (N, H, W) output mirrors back along one less.
+  for (const std::vector<int64_t>& dims : {std::vector<int64_t>{3}, {2}, {2, 3}}) {
+    std::vector<int64_t> out_dims;
+    for (int64_t d : dims) out_dims.push_back(d - 1);
+    sum += traversable_probability(net, batch.flip(dims)).flip(out_dims);
+  }
+  return sum / 4.0;
+}
+
+cv::Mat predict_padded(SegmentationModel::Impl& impl, const cv::Mat& rgb, bool flips) {
   const cv::Mat padded = pad_to(rgb, round_up(rgb.cols, kEncoderStride), round_up(rgb.rows, kEncoderStride));
-  const torch::Tensor p = traversable_probability(*impl.net, to_input_batch({padded}, impl.device));
+  const torch::Tensor p = batch_probability(*impl.net, to_input_batch({padded}, impl.device), flips);
   return to_mat(p[0])(cv::Rect(0, 0, rgb.cols, rgb.rows)).clone();
 }
 
@@ -89,7 +102,7 @@ cv::Mat predict_tiles(SegmentationModel::Impl& impl, const cv::Mat& rgb, const T
     const std::size_t last = std::min(rects.size(), first + batch);
     std::vector<cv::Mat> crops;
     for (std::size_t i = first; i < last; ++i) crops.push_back(image(rects[i]));
-    const torch::Tensor p = traversable_probability(*impl.net, to_input_batch(crops, impl.device));
+    const torch::Tensor p = batch_probability(*impl.net, to_input_batch(crops, impl.device), tiling.flips);
     for (std::size_t i = first; i < last; ++i) {
       const cv::Mat tile_p = to_mat(p[static_cast<int64_t>(i - first)]);
       sum(rects[i]) += tile_p.mul(weight);
@@ -138,7 +151,7 @@ core::ProbabilityGrid SegmentationModel::predict(const cv::Mat& rgb, const Tilin
   torch::NoGradGuard no_grad;
   impl_->net->eval();
   const bool whole = !tiling.tile || (work.cols <= c.input_size && work.rows <= c.input_size);
-  cv::Mat p = whole ? detail::predict_padded(*impl_, work) : detail::predict_tiles(*impl_, work, tiling);
+  cv::Mat p = whole ? detail::predict_padded(*impl_, work, tiling.flips) : detail::predict_tiles(*impl_, work, tiling);
   if (p.size() != rgb.size()) cv::resize(p, p, rgb.size(), 0, 0, cv::INTER_LINEAR);
   core::ProbabilityGrid grid(rgb.cols, rgb.rows);
   for (int y = 0; y < p.rows; ++y) {

@@ -35,9 +35,6 @@ void validate(const ModelConfig& c) {
   if (c.encoder_depth != 0 && c.encoder_depth != 18 && c.encoder_depth != 34 && c.encoder_depth != 50) {
     throw core::InputError(fmt::format("encoder depth must be 18, 34 or 50 (or 0, plain), got {}", c.encoder_depth));
   }
-  if (c.encoder_depth == 0 && c.architecture != Architecture::unet) {
-    throw core::InputError("the plain encoder exists only for the U-Net; DeepLabV3+ needs a ResNet");
-  }
   if (c.base_width < 4 || c.base_width > 256) {
     throw core::InputError(fmt::format("base width must be in 4..256, got {}", c.base_width));
   }

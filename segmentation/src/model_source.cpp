@@ -23,8 +23,10 @@ class ModelSource final : public datasets::ProbabilitySource {
   explicit ModelSource(const nlohmann::json& config) : config_(config) {
     const std::string what = "probability source 'model'";
     for (const auto& [key, value] : config.items()) {
-      if (key != "type" && key != "models" && key != "cache" && key != "device" && key != "tile" && key != "overlap") {
-        throw core::InputError(fmt::format("{}: unknown key '{}' (known: models, cache, device, tile, overlap)", what, key));
+      if (key != "type" && key != "models" && key != "cache" && key != "device" && key != "tile" && key != "overlap" &&
+          key != "flips") {
+        throw core::InputError(
+            fmt::format("{}: unknown key '{}' (known: models, cache, device, tile, overlap, flips)", what, key));
       }
     }
     if (!config.contains("models") || !config.at("models").is_array() || config.at("models").empty()) {
@@ -48,6 +50,10 @@ class ModelSource final : public datasets::ProbabilitySource {
     if (config.contains("tile")) {
       if (!config.at("tile").is_boolean()) throw core::InputError(what + ": 'tile' must be true or false");
       tiling_.tile = config.at("tile").get<bool>();
+    }
+    if (config.contains("flips")) {
+      if (!config.at("flips").is_boolean()) throw core::InputError(what + ": 'flips' must be true or false");
+      tiling_.flips = config.at("flips").get<bool>();
     }
     // -1: a quarter of the tile; inference clamps it to half the tile.
     if (config.contains("overlap")) {

@@ -20,6 +20,10 @@ class SegmentationNetwork : public torch::nn::Module {
 // conv3x3 -> BN -> ReLU, the unit both decoders are built from.
 torch::nn::Sequential conv_bn_relu(int in, int out, int kernel = 3, int dilation = 1);
 
+// Two 3x3 conv-BN-ReLU units in one flat Sequential (a Sequential cannot hold Sequentials): a level
+// of the classic U-Net, and of the plain encoder.
+torch::nn::Sequential double_conv_bn_relu(int in, int out, int dilation = 1);
+
 // Builds the network `config` describes, with random weights drawn from torch's current generator.
 std::shared_ptr<SegmentationNetwork> make_network(const ModelConfig& config);
 

@@ -6,16 +6,6 @@ namespace {
 
 constexpr int kLevels = 4;  // strides 1, 2, 4, 8
 
-torch::nn::Sequential double_conv(int in, int out) {
-  // Flattened: a Sequential cannot hold Sequentials. The parts are named so that they outlive the
-  // loops (a temporary in a range-for's initializer is destroyed before the loop runs).
-  torch::nn::Sequential unit;
-  const torch::nn::Sequential first = conv_bn_relu(in, out), second = conv_bn_relu(out, out);
-  for (const auto& m : *first) unit->push_back(m);
-  for (const auto& m : *second) unit->push_back(m);
-  return unit;
-}
-
 }  // namespace
 
 PlainUNet::PlainUNet(int base_width) {
@@ -24,12 +14,12 @@ PlainUNet::PlainUNet(int base_width) {
   int in = 3;
   for (int level = 0; level < kLevels; ++level) {
     const int width = base_width << level;
-    down_->push_back(double_conv(in, width));
+    down_->push_back(double_conv_bn_relu(in, width));
     in = width;
   }
   for (int level = kLevels - 2; level >= 0; --level) {
     const int width = base_width << level;
-    up_->push_back(double_conv(in + width, width));
+    up_->push_back(double_conv_bn_relu(in + width, width));
     in = width;
   }
   head_ = register_module("head", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, kClasses, 1)));

@@ -28,7 +28,10 @@ std::string file_hash(const std::filesystem::path& file) {
   return fmt::format("{:016x}", h);
 }
 
-std::string tiling_key(const TilingOptions& t) { return fmt::format("tile={},overlap={}", t.tile, t.overlap); }
+std::string tiling_key(const TilingOptions& t) {
+  // Without flips the key is what it was before flips existed, so older caches still hit.
+  return fmt::format("tile={},overlap={}{}", t.tile, t.overlap, t.flips ? ",flips" : "");
+}
 
 std::string PredictionCache::key(const std::string& model_hash, const std::string& image_hash,
                                  const std::string& options) {

@@ -25,7 +25,7 @@ std::shared_ptr<SegmentationNetwork> make_network(const ModelConfig& config) {
     return std::make_shared<PlainUNet>(config.base_width);
   }
   if (config.architecture == Architecture::unet) return std::make_shared<UNet>(config.encoder_depth);
-  return std::make_shared<DeepLabV3Plus>(config.encoder_depth, config.output_stride, config.atrous_rates);
+  return std::make_shared<DeepLabV3Plus>(config);
 }
 
 torch::Device parse_device(const std::string& name) {

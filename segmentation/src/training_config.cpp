@@ -45,6 +45,13 @@ TrainConfig training_profile(std::string_view profile, Architecture architecture
     // The plain U-Net (18 s an epoch here) gained 38.7 -> 50.5 % test IoU from 30 to 90 epochs;
     // DeepLabV3+ (57 s an epoch) keeps 30, so both members fit the 100-minute budget.
     c.epochs = architecture == Architecture::unet ? 90 : 30;
+    if (architecture == Architecture::deeplabv3plus && encoder_depth == 0) {
+      // The plain encoder at output stride 8: a 192 px window gives 24 x 24 features, so the
+      // DeepLabV3+ paper's rates (12/24/36 at stride 8, for 513 px crops) scale to 4/8/12.
+      c.model.output_stride = 8;
+      c.model.atrous_rates = {4, 8, 12};
+      c.epochs = 45;
+    }
     c.batch_size = 4;
     c.learning_rate = 2e-3;
     c.samples_per_image = 4;

@@ -10,6 +10,16 @@ torch::nn::Sequential conv_bn_relu(int in, int out, int kernel, int dilation) {
                                torch::nn::ReLU(torch::nn::ReLUOptions(true)));
 }
 
+torch::nn::Sequential double_conv_bn_relu(int in, int out, int dilation) {
+  // The parts are named so that they outlive the loops (a temporary in a range-for's initializer is
+  // destroyed before the loop runs).
+  torch::nn::Sequential unit;
+  const torch::nn::Sequential first = conv_bn_relu(in, out, 3, dilation), second = conv_bn_relu(out, out, 3, dilation);
+  for (const auto& m : *first) unit->push_back(m);
+  for (const auto& m : *second) unit->push_back(m);
+  return unit;
+}
+
 UNetDecoderBlockImpl::UNetDecoderBlockImpl(int in_channels, int skip_channels, int out_channels) {
   conv1_ = register_module("conv1", conv_bn_relu(in_channels + skip_channels, out_channels));
   conv2_ = register_module("conv2", conv_bn_relu(out_channels, out_channels));

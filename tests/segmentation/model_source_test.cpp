@@ -61,6 +61,22 @@ TEST(ModelSource, IsTheResampledEnsembleMaxAndUsesTheCache) {
   const auto again = source->load(record, 48, 48, 0);
   EXPECT_EQ(again.probability, maps.probability);
 
+  // flips = true: the members predict with test-time flips, and the cache keeps them apart.
+  const auto flipped_source = datasets::make_probability_source(
+      {{"type", "model"}, {"models", files}, {"cache", (dir / "cache").string()}, {"device", "cpu"}, {"flips", true}});
+  const auto flipped = flipped_source->load(record, 48, 48, 0);
+  segmentation::TilingOptions flips;
+  flips.flips = true;
+  core::ProbabilityGrid flipped_fused = ensemble.member(0).predict(rgb, flips);
+  const core::ProbabilityGrid second = ensemble.member(1).predict(rgb, flips);
+  for (std::size_t i = 0; i < flipped_fused.size(); ++i) flipped_fused.at(i) = std::max(flipped_fused.at(i), second.at(i));
+  const auto flipped_expected = core::resample_probability(flipped_fused, 48, 48);
+  for (std::size_t i = 0; i < flipped_expected.size(); ++i) {
+    ASSERT_NEAR(flipped.probability.at(i), flipped_expected.at(i), 1e-5);
+  }
+  EXPECT_NE(flipped.probability, maps.probability);
+  EXPECT_THROW(datasets::make_probability_source({{"type", "model"}, {"models", files}, {"flips", 1}}), core::InputError);
+
   EXPECT_THROW(datasets::make_probability_source({{"type", "model"}}), core::InputError);
   EXPECT_THROW(datasets::make_probability_source({{"type", "model"}, {"models", {(dir / "missing.pt").string()}}}),
                core::InputError);

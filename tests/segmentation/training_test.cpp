@@ -2,6 +2,8 @@
 // reproduces an uninterrupted run, tiled inference matches whole-image inference, augmentation.
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -11,6 +13,7 @@
 #include "urabench/core/error.hpp"
 #include "urabench/segmentation/ensemble.hpp"
 #include "urabench/segmentation/metrics.hpp"
+#include "urabench/segmentation/prediction_cache.hpp"
 #include "urabench/segmentation/segmentation_model.hpp"
 #include "urabench/segmentation/training.hpp"
 
@@ -100,6 +103,40 @@ TEST_F(Overfitted, TiledPredictionMatchesWholeImagePredictionWithoutSeams) {
   double typical = 0;
   for (int x = 1; x < 200; ++x) typical += column_step(reference, x) / 199.0;
   for (int x : {48, 64, 96, 112, 136, 144}) EXPECT_LT(column_step(tiled, x), 3 * typical + 0.02) << "column " << x;
+}
+
+TEST_F(Overfitted, TestTimeFlipsAverageThePredictionsOfTheFourMirrorImages) {
+  // The oracle mirrors the image with OpenCV, predicts each copy without flips and mirrors the
+  // prediction back: a flip along the wrong axis, or a missing flip back, breaks the equality.
+  // 64 px: one whole-image pass, no padding, so each mirror image sees exactly the mirrored input.
+  const cv::Mat rgb = urabench::test::synthetic_scene(64, 64, 5).rgb;
+  TilingOptions plain, flipped;
+  plain.tile = flipped.tile = false;
+  flipped.flips = true;
+  const ProbabilityGrid with_flips = model_->predict(rgb, flipped);
+  std::vector<double> mean(static_cast<std::size_t>(64 * 64), 0.0);
+  for (int code : {2, 1, 0, -1}) {  // 2: as it is; cv::flip's 1: left-right, 0: top-bottom, -1: both
+    cv::Mat mirrored = rgb.clone();
+    if (code != 2) cv::flip(rgb, mirrored, code);
+    const ProbabilityGrid p = model_->predict(mirrored, plain);
+    for (int y = 0; y < 64; ++y) {
+      for (int x = 0; x < 64; ++x) {
+        const int sx = (code == 1 || code == -1) ? 63 - x : x, sy = (code == 0 || code == -1) ? 63 - y : y;
+        mean[static_cast<std::size_t>(y * 64 + x)] += p[{sx, sy}] / 4.0;
+      }
+    }
+  }
+  double worst = 0, differs_from_plain = 0;
+  const ProbabilityGrid without = model_->predict(rgb, plain);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      worst = std::max(worst, std::abs(with_flips[{x, y}] - mean[static_cast<std::size_t>(y * 64 + x)]));
+      differs_from_plain = std::max(differs_from_plain, static_cast<double>(std::abs(with_flips[{x, y}] - without[{x, y}])));
+    }
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(differs_from_plain, 1e-4);  // the flips did something
+  EXPECT_NE(tiling_key(flipped), tiling_key(plain));
 }
 
 TEST_F(Overfitted, EnsembleIsThePerPixelMaxOfItsMembers) {
@@ -254,7 +291,8 @@ TEST_P(EveryArchitecture, OverfitsOneSceneWithTheCpuRecipesLoss) {
 
 INSTANTIATE_TEST_SUITE_P(Segmentation, EveryArchitecture,
                          ::testing::Values(OverfitCase{"plain_unet", Architecture::unet, 0},
-                                           OverfitCase{"deeplabv3plus_resnet18", Architecture::deeplabv3plus, 18}),
+                                           OverfitCase{"deeplabv3plus_resnet18", Architecture::deeplabv3plus, 18},
+                                           OverfitCase{"deeplabv3plus_plain", Architecture::deeplabv3plus, 0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SegmentationAugmentation, RightAngleRotationTurnsImageAndLabelExactly) {

@@ -42,7 +42,7 @@ struct TrainOptions {
 struct PredictOptions {
   std::vector<std::string> models;
   std::string images, out, cache, device = "auto";
-  bool no_cache = false, no_tile = false;
+  bool no_cache = false, no_tile = false, flips = false;
   int overlap = -1;
 };
 
@@ -157,6 +157,7 @@ void run_predict(const PredictOptions& o) {
   if (!o.no_cache) job.cache_dir = o.cache.empty() ? fs::path(o.out) / "cache" : fs::path(o.cache);
   job.tiling.tile = !o.no_tile;
   job.tiling.overlap = o.overlap;
+  job.tiling.flips = o.flips;
   job.device = o.device;
   double total = 0;
   int computed = 0;
@@ -231,7 +232,7 @@ void add_segment_command(CLI::App& app, int& exit_code) {
   train->add_option("--split", t->split, "training split")->capture_default_str();
   train->add_option("--data", t->data, "data root (default $URABENCH_DATA or /work/shared/datasets)");
   train->add_option("--arch", t->arch, "unet or deeplabv3plus")->capture_default_str();
-  train->add_option("--encoder", t->encoder, "resnet18, resnet34, resnet50, or plain (U-Net only)")->capture_default_str();
+  train->add_option("--encoder", t->encoder, "resnet18, resnet34, resnet50, or plain (no ResNet)")->capture_default_str();
   train->add_option("--profile", t->profile, "paper, cpu or smoke")->capture_default_str();
   train->add_option("--out", t->out, "output folder (model.pt, checkpoint.pt, config.json, metrics.csv)")->required();
   train->add_option("--epochs", t->epochs, "epochs (profile default)");
@@ -272,6 +273,7 @@ void add_segment_command(CLI::App& app, int& exit_code) {
   predict->add_flag("--no-cache", p->no_cache, "recompute everything");
   predict->add_flag("--no-tile", p->no_tile, "one pass over the whole image instead of tiles");
   predict->add_option("--overlap", p->overlap, "tile overlap in px (default input size / 4)");
+  predict->add_flag("--flips", p->flips, "test-time flips: average the image and its three mirror images (4x the time)");
   predict->add_option("--device", p->device, "auto, cpu, cuda or cuda:N")->capture_default_str();
   predict->callback([p, &exit_code] {
     run_predict(*p);

@@ -13,14 +13,14 @@ enum class Architecture { unet, deeplabv3plus };
 std::string_view to_string(Architecture a);
 // "unet" or "deeplabv3plus" (also "deeplab"); anything else is an InputError.
 Architecture parse_architecture(std::string_view name);
-// "resnet18" / "resnet34" / "resnet50" -> 18 / 34 / 50, "plain" -> 0 (U-Net only: the classic
-// U-Net encoder, no ResNet); anything else is an InputError.
+// "resnet18" / "resnet34" / "resnet50" -> 18 / 34 / 50, "plain" -> 0 (no ResNet: the classic
+// U-Net encoder, or its DeepLabV3+ counterpart in plain_encoder.hpp); anything else is an InputError.
 int parse_encoder(std::string_view name);
 
 struct ModelConfig {
   Architecture architecture = Architecture::unet;
-  int encoder_depth = 50;  // ResNet-18, -34 or -50 (the paper's); 0 = the plain U-Net encoder
-  // Plain U-Net only: the width of its first level (then x2 per level, four levels).
+  int encoder_depth = 50;  // ResNet-18, -34 or -50 (the paper's); 0 = the plain encoder
+  // Plain encoder only: the width of its first level (then x2 per level).
   int base_width = 16;
   // Side of the square network input in pixels; larger images are tiled (multiple of 32).
   int input_size = 256;

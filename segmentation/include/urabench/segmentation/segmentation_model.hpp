@@ -21,6 +21,9 @@ struct TilingOptions {
   int overlap = -1;
   // Tiles per forward pass.
   int batch = 4;
+  // Test-time flips: the probability is the mean over the input as it is, mirrored left-right,
+  // mirrored top-bottom and both (each prediction mirrored back), at four times the cost.
+  bool flips = false;
 };
 
 class SegmentationModel {
