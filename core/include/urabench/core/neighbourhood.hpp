@@ -71,6 +71,55 @@ template <class Visit>
   }(std::make_index_sequence<kEightNeighbours.size()>{});
 }
 
+// The legal moves of the cell s = (x, y) of a width x height grid as a bit set: bit I is set iff the
+// move kEightNeighbours[I] stays on the grid, enters a passable cell and, with corners forbidden,
+// has both side cells passable (the same predicate as for_each_neighbour). passable(flat index) ->
+// bool. The eight tests of an interior cell are combined without a branch each: on maps where which
+// neighbours are open is unpredictable (1-cell mazes) the branches of the test-as-you-go loop were
+// mispredicted, and the side cells of a diagonal are the straight neighbours already tested.
+template <class Passable>
+[[gnu::always_inline]] inline unsigned legal_moves(std::uint32_t s, int x, int y, int width, int height,
+                                                   CornerCutting corners, Passable&& passable) {
+  const bool interior = x > 0 && y > 0 && x < width - 1 && y < height - 1;
+  unsigned open = 0;
+  const auto one = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) __attribute__((always_inline)) {
+    constexpr Step step = kEightNeighbours[I];
+    if (!interior) {
+      const int nx = x + step.dx, ny = y + step.dy;
+      if (nx < 0 || ny < 0 || nx >= width || ny >= height) return;
+    }
+    const auto t = static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * width + step.dx);
+    open |= static_cast<unsigned>(static_cast<bool>(passable(t))) << I;
+  };
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (one(std::integral_constant<std::size_t, I>{}), ...);
+  }(std::make_index_sequence<kEightNeighbours.size()>{});
+  static_assert(kEightNeighbours[4].dx == 1 && kEightNeighbours[4].dy == 1 && kEightNeighbours[5].dx == -1 &&
+                kEightNeighbours[6].dy == -1 && kEightNeighbours[7].dx == 1 && kEightNeighbours[7].dy == -1);
+  if (corners == CornerCutting::forbidden) {
+    // Straight bits: 0 = +x, 1 = +y, 2 = -x, 3 = -y; diagonal 4 + k needs straights k and k + 1 mod 4.
+    const unsigned straight = open & 0x0Fu;
+    const unsigned sides = straight & (straight >> 1 | straight << 3);  // bit k: straights k, k + 1 mod 4
+    open &= 0x0Fu | (sides & 0x0Fu) << 4;
+  }
+  return open;
+}
+
+// Calls visit(t, step) for each move of the bit set `moves` (legal_moves) from the cell s of a grid
+// `width` wide, in kEightNeighbours order. Give `visit` __attribute__((always_inline)).
+template <class Visit>
+[[gnu::always_inline]] inline void for_each_move(std::uint32_t s, int width, unsigned moves, Visit&& visit) {
+  const auto one = [&]<std::size_t I>(std::integral_constant<std::size_t, I>) __attribute__((always_inline)) {
+    constexpr Step step = kEightNeighbours[I];
+    if (moves & (1u << I)) {
+      visit(static_cast<std::uint32_t>(static_cast<std::int64_t>(s) + step.dy * width + step.dx), step);
+    }
+  };
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (one(std::integral_constant<std::size_t, I>{}), ...);
+  }(std::make_index_sequence<kEightNeighbours.size()>{});
+}
+
 // Octile distance: the exact shortest 8-connected path length on an obstacle-free grid, for the
 // absolute offsets dx, dy >= 0: (sqrt(2) - 1) * min + max. The one formula of the A* family's and
 // the replanners' octile heuristics.

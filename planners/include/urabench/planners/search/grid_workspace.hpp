@@ -47,13 +47,17 @@ struct GridWorkspace {
     }
   }
   // Initialises cell i for this search if it has not been touched yet.
-  void touch(std::uint32_t i) {
-    SearchCell& c = cell[i];
-    if (c.stamp != generation) {
-      c.stamp = generation;
+  void touch(std::uint32_t i) { touch(cell.data(), heap_pos.data(), generation, i); }
+  // The same on the arrays' pointers and the generation, which a search loop keeps in locals (its
+  // stores through them would otherwise make the compiler reload the members after each one).
+  [[gnu::always_inline]] static void touch(SearchCell* cells, std::int32_t* positions, std::uint32_t gen,
+                                           std::uint32_t i) {
+    SearchCell& c = cells[i];
+    if (c.stamp != gen) {
+      c.stamp = gen;
       c.g = std::numeric_limits<double>::infinity();
       c.parent = kNoParent;
-      heap_pos[i] = kNotQueued;
+      positions[i] = kNotQueued;
     }
   }
   bool touched(std::uint32_t i) const { return cell[i].stamp == generation; }
