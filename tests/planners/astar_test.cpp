@@ -134,6 +134,30 @@ TEST(AStar, StartEqualsGoal) {
   EXPECT_DOUBLE_EQ(r.cost, 0.0);
 }
 
+// After a large grid the workspace keeps its arrays for smaller grids of any width (their stale
+// stamps must read as untouched): every plan still has the Dijkstra oracle's cost, and the same
+// path and counts as a planner that never saw the large grid.
+TEST(AStar, WorkspaceOfALargerGridServesSmallerOnes) {
+  AStar reused("astar", AStarParams{.corner_cutting = false});
+  const Case big = random_case(7, 90, 80);
+  (void)reused.plan({&big.map, big.start, big.goal, 0});
+  for (std::uint64_t seed = 1; seed <= 80; ++seed) {
+    const Case c = random_case(seed, 10 + static_cast<int>(seed % 37), 8 + static_cast<int>(seed % 29));
+    const PlanningProblem p{&c.map, c.start, c.goal, 0};
+    const PlanResult r = reused.plan(p);
+    const double expected = oracle_cost(c, 0.5f, false);
+    ASSERT_EQ(r.reached_goal, std::isfinite(expected)) << "seed " << seed;
+    if (std::isfinite(expected)) {
+      EXPECT_NEAR(r.cost, expected, 1e-9) << "seed " << seed;
+    }
+    AStar fresh("astar", AStarParams{.corner_cutting = false});
+    const PlanResult f = fresh.plan(p);
+    EXPECT_EQ(r.path, f.path) << "seed " << seed;
+    EXPECT_EQ(r.stats.expanded, f.stats.expanded) << "seed " << seed;
+    EXPECT_EQ(r.stats.generated, f.stats.generated) << "seed " << seed;
+  }
+}
+
 TEST(AStar, WorkspaceIsReusedAcrossPlansWithSameResults) {
   const Case c = random_case(42, 60, 60);
   AStar astar("astar", AStarParams{.threshold = 0.4f});
