@@ -8,7 +8,10 @@
 #   LONGEST   the longest scenarios taken per map (default 200; 0 = every scenario)
 #   MAPS_DIR  a folder of X.map beside X.map.scen (default ../shared/datasets/movingai)
 # Environment: URABENCH_BUILD (default build/release) names the urabench build to time;
-#   PEER_BENCH_REPEATS (default 3) runs each side that many times and keeps each map's fastest total.
+#   PEER_BENCH_REPEATS (default 3) runs each side that many times and keeps each map's fastest total;
+#   PEER_BENCH_ASTAR_PARAMS (default "immediate_expansion = false": f-ties depth-first through the
+#   radix heap, which expands what Warthog's ties to larger g expand; docs/benchmarks.md) gives
+#   urabench's astar parameters as a TOML inline table's body; set it empty for astar's defaults.
 # Both sides time the search alone, with the map loaded and the search memory warm: Warthog's
 # per-search nanoseconds, urabench's per-case planner seconds from `urabench run --threads 1`.
 # Exits non-zero when a cost disagrees or a side fails.
@@ -19,6 +22,7 @@ longest=${1:-200}
 maps_dir=${2:-../shared/datasets/movingai}
 build=${URABENCH_BUILD:-build/release}
 repeats=${PEER_BENCH_REPEATS:-3}
+: "${PEER_BENCH_ASTAR_PARAMS=immediate_expansion = false}"
 peers=build/peers
 warthog_src=../shared/peers/warthog-core
 [ -d "$warthog_src" ] || { echo "peer-bench: Warthog's source not found at $warthog_src" >&2; exit 2; }
@@ -66,6 +70,7 @@ path = "$(realpath "$work/scen")"
 required = true
 [[planners]]
 name = "astar"
+params = { ${PEER_BENCH_ASTAR_PARAMS} }
 EOF
 
 for r in $(seq 1 "$repeats"); do

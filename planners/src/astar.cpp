@@ -27,7 +27,7 @@ PlanResult AStar::plan(const PlanningProblem& problem) {
   const ThresholdCost model{m.data(), params_.threshold};
   const search::BestFirstOptions options{
       params_.weight, params_.corner_cutting ? core::CornerCutting::allowed : core::CornerCutting::forbidden,
-      params_.heuristic != search::HeuristicKind::authors};
+      params_.heuristic != search::HeuristicKind::authors, params_.immediate_expansion};
   // f is monotone only with weight 1 and a consistent heuristic; the radix heap needs that.
   const bool monotone = options.consistent_heuristic && options.weight == 1.0;
   PlanResult result = search::with_heuristic(params_.heuristic, problem.goal, [&](const auto& h) {

@@ -83,6 +83,13 @@ TEST_P(AStarOracle, CostEqualsDijkstraOnRandomMaps) {
     const PlanResult re = euclid.plan(p);
     EXPECT_NEAR(re.cost, expected, 1e-9);
     EXPECT_LE(re.stats.expanded, rd.stats.expanded);
+    // Another order among equal f (every successor through the radix heap): still optimal.
+    AStar through_heap("astar", AStarParams{.threshold = threshold, .corner_cutting = corner_cutting,
+                                            .immediate_expansion = false});
+    const PlanResult rh = through_heap.plan(p);
+    EXPECT_NEAR(rh.cost, expected, 1e-9) << "seed " << seed;
+    expect_valid_path(rh, c, threshold, corner_cutting);
+    EXPECT_LE(rh.stats.expanded, rd.stats.expanded) << "seed " << seed;
   }
   EXPECT_GT(solved, 50);
   EXPECT_GT(unsolved, 5);
@@ -184,6 +191,28 @@ TEST(AStar, OpenGridExpandsOnlyThePath) {
   EXPECT_GE(r.stats.expanded, 50u);
   EXPECT_LE(r.stats.expanded, 75u);
   EXPECT_NEAR(r.cost, 20 * core::kSqrt2 + 29, 1e-9);
+}
+
+// The option changes the order, not the optimal cost: on random maps both orders find the
+// Dijkstra-checked cost, and on some of them they expand different counts (a
+// test that the parameter reaches the search loop at all).
+TEST(AStar, ImmediateExpansionOffChangesOnlyTheTieOrder) {
+  int differed = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Case c = random_case(seed, 40, 30);
+    const PlanningProblem p{&c.map, c.start, c.goal, 0};
+    AStar lifo("astar", AStarParams{.corner_cutting = false});
+    AStar heap("astar", AStarParams{.corner_cutting = false, .immediate_expansion = false});
+    const PlanResult a = lifo.plan(p), b = heap.plan(p);
+    const double expected = oracle_cost(c, 0.5f, false);
+    ASSERT_EQ(a.reached_goal, std::isfinite(expected));
+    ASSERT_EQ(b.reached_goal, std::isfinite(expected));
+    if (!std::isfinite(expected)) continue;
+    EXPECT_NEAR(a.cost, expected, 1e-9);
+    EXPECT_NEAR(b.cost, expected, 1e-9);
+    differed += a.stats.expanded != b.stats.expanded;
+  }
+  EXPECT_GT(differed, 0);
 }
 
 }  // namespace

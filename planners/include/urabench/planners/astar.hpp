@@ -17,6 +17,11 @@ struct AStarParams {
   search::HeuristicKind heuristic = search::HeuristicKind::octile;
   double weight = 1.0;
   bool corner_cutting = true;  // the authors' code cuts corners (only the target cell is tested)
+  // Immediate expansion of successors of equal f (search/best_first.hpp). Off, f-ties are broken
+  // depth-first by the radix heap alone, which on MovingAI's arena expands 40 % fewer states (the
+  // count Warthog's ties to larger g reach); docs/benchmarks.md has the measurements. On by default:
+  // the paper's runs and the perf gate's counters use it.
+  bool immediate_expansion = true;
 
   // Every parameter, declared once (planners/params.hpp).
   template <class V>
@@ -26,6 +31,7 @@ struct AStarParams {
             search::parse_heuristic, "octile, euclidean, zero (Dijkstra) or authors (euclidean + 2 Chebyshev, inadmissible)");
     v.param("weight", weight, core::closed(1.0, 1e9), "weighted A*: f = g + weight * h (1: optimal)");
     v.param("corner_cutting", corner_cutting, "a diagonal move may pass a blocked side cell (false: MovingAI's rule)");
+    v.param("immediate_expansion", immediate_expansion, "expand a successor of equal f at once, past the open list (false: f-ties depth-first through the heap)");
   }
   nlohmann::json to_json() const { return write_params(*this); }
   // Applies overrides (keys as in fields) on top of *this; throws core::InputError.

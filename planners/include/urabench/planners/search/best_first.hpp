@@ -44,6 +44,12 @@ struct BestFirstOptions {
   // open list, so it is expanded next from a small LIFO instead of going through the heap (the
   // same set of states, in another order among equal f; Sun et al. 2009 call it "fast expansion").
   bool consistent_heuristic = true;
+  // Use immediate expansion where the above allows it. Off, every successor goes through the open
+  // list; with the radix heap, whose equal radixes pop LIFO, f-ties are then broken depth-first by
+  // push time alone. That orders the ties differently: the LIFO expands the successors of exactly
+  // equal f before those whose f is equal only within the radix's rounding tolerance.
+  // docs/benchmarks.md ("Ties without immediate expansion") has what each order expands where.
+  bool immediate_expansion = true;
 };
 
 inline constexpr std::int32_t kInLifo = -3;  // heap position of a state waiting in the LIFO
@@ -77,7 +83,7 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
   SearchCell* const cell = ws.cell.data();
   std::int32_t* const heap_pos = ws.heap_pos.data();
   const std::uint32_t generation = ws.generation;
-  const bool fast_expansion = options.consistent_heuristic && options.weight == 1.0;
+  const bool fast_expansion = options.immediate_expansion && options.consistent_heuristic && options.weight == 1.0;
   std::vector<std::uint32_t>& lifo = ws.lifo;
   lifo.clear();
   double f_current = 0.0;
