@@ -197,9 +197,19 @@ class RadixHeap {
     std::uint64_t least = radix_(from.front().key);
     for (const Entry& e : from) least = radix_(e.key) < least ? radix_(e.key) : least;
     last_ = least;
-    for (const Entry& e : from) append(bucket_of(radix_(e.key)), e);
+    // append() inlined on locals: the entry stores may alias the members, which the compiler would
+    // otherwise reload for every entry moved (the refill is a fifth of A*'s time on a 1-cell maze).
+    std::int32_t* const pos = pos_->data();
+    std::uint64_t occupied = occupied_ & ~(std::uint64_t{1} << (b - 1));
+    for (const Entry& e : from) {
+      const unsigned to = bucket_of(radix_(e.key));
+      Bucket& bucket = buckets_[to];
+      pos[e.id] = slot(to, bucket.size());
+      bucket.push_back(e);
+      occupied |= std::uint64_t{to > 0} << ((to - 1) & 63u);  // bucket 0 has no bit
+    }
     from.clear();
-    occupied_ &= ~(std::uint64_t{1} << (b - 1));
+    occupied_ = occupied;
   }
 
   PositionArray* pos_;
