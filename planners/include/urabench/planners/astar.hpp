@@ -18,9 +18,9 @@ struct AStarParams {
   double weight = 1.0;
   bool corner_cutting = true;  // the authors' code cuts corners (only the target cell is tested)
   // Immediate expansion of successors of equal f (search/best_first.hpp). Off, f-ties are broken
-  // depth-first by the radix heap alone, which on MovingAI's arena expands 40 % fewer states (the
-  // count Warthog's ties to larger g reach); docs/benchmarks.md has the measurements. On by default:
-  // the paper's runs and the perf gate's counters use it.
+  // depth-first by the radix heap alone, which on MovingAI's maps expands what Warthog's ties to
+  // larger g expand (docs/benchmarks.md). On by default: the paper's runs and the perf gate's
+  // counters use it.
   bool immediate_expansion = true;
 
   // Every parameter, declared once (planners/params.hpp).

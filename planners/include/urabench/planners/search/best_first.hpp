@@ -48,7 +48,7 @@ struct BestFirstOptions {
   // list; with the radix heap, whose equal radixes pop LIFO, f-ties are then broken depth-first by
   // push time alone. That orders the ties differently: the LIFO expands the successors of exactly
   // equal f before those whose f is equal only within the radix's rounding tolerance.
-  // docs/benchmarks.md ("Ties without immediate expansion") has what each order expands where.
+  // docs/benchmarks.md ("Beside Warthog, 2026-12-18") has what each order expands where.
   bool immediate_expansion = true;
 };
 
@@ -78,8 +78,7 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
   ++result.stats.generated;
 
   // The per-cell arrays and the stamp in locals: the loop's stores through them would otherwise make
-  // the compiler reload every workspace member after each one (they may alias). With the legal
-  // moves found branch-free (core::legal_moves), 5-10 % off an expansion in a 1-cell maze.
+  // the compiler reload every workspace member after each one (they may alias).
   SearchCell* const cell = ws.cell.data();
   std::int32_t* const heap_pos = ws.heap_pos.data();
   const std::uint32_t generation = ws.generation;

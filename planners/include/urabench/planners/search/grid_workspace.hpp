@@ -38,9 +38,9 @@ struct GridWorkspace {
   // Makes room for n cells and starts a new search. A grid larger than the arrays gets fresh zeroed
   // ones; a grid that fits is planned in the arrays as they are: every stamp in them is from an
   // earlier search, so below the generation started here (untouched), and a slot is written before
-  // it is read. Keeping them keeps the release of a large grid's pages out of the first query on
-  // the next, smaller one (munmap of a 512x512 grid's touched arrays cost 0.6-0.8 ms, 100-300
-  // times an arena query); the arrays stay at the largest grid planned until the workspace goes.
+  // it is read. Keeping them keeps the release of a large grid's pages (an munmap of every touched
+  // page) out of the first query on the next, smaller one (docs/benchmarks.md); the arrays stay
+  // at the largest grid planned until the workspace goes.
   void begin(std::size_t n) {
     if (n > cell.size()) {
       resize_untouched(n);

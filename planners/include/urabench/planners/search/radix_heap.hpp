@@ -198,7 +198,7 @@ class RadixHeap {
     for (const Entry& e : from) least = radix_(e.key) < least ? radix_(e.key) : least;
     last_ = least;
     // append() inlined on locals: the entry stores may alias the members, which the compiler would
-    // otherwise reload for every entry moved (the refill is a fifth of A*'s time on a 1-cell maze).
+    // otherwise reload for every entry moved (refills are much of A*'s time where f spreads widely).
     std::int32_t* const pos = pos_->data();
     std::uint64_t occupied = occupied_ & ~(std::uint64_t{1} << (b - 1));
     for (const Entry& e : from) {
