@@ -83,6 +83,13 @@ TEST_P(AStarOracle, CostEqualsDijkstraOnRandomMaps) {
     const PlanResult re = euclid.plan(p);
     EXPECT_NEAR(re.cost, expected, 1e-9);
     EXPECT_LE(re.stats.expanded, rd.stats.expanded);
+    // Another order among equal f (every successor through the radix heap): still optimal.
+    AStar through_heap("astar", AStarParams{.threshold = threshold, .corner_cutting = corner_cutting,
+                                            .immediate_expansion = false});
+    const PlanResult rh = through_heap.plan(p);
+    EXPECT_NEAR(rh.cost, expected, 1e-9) << "seed " << seed;
+    expect_valid_path(rh, c, threshold, corner_cutting);
+    EXPECT_LE(rh.stats.expanded, rd.stats.expanded) << "seed " << seed;
   }
   EXPECT_GT(solved, 50);
   EXPECT_GT(unsolved, 5);
@@ -134,6 +141,30 @@ TEST(AStar, StartEqualsGoal) {
   EXPECT_DOUBLE_EQ(r.cost, 0.0);
 }
 
+// After a large grid the workspace keeps its arrays for smaller grids of any width (their stale
+// stamps must read as untouched): every plan still has the Dijkstra oracle's cost, and the same
+// path and counts as a planner that never saw the large grid.
+TEST(AStar, WorkspaceOfALargerGridServesSmallerOnes) {
+  AStar reused("astar", AStarParams{.corner_cutting = false});
+  const Case big = random_case(7, 90, 80);
+  (void)reused.plan({&big.map, big.start, big.goal, 0});
+  for (std::uint64_t seed = 1; seed <= 80; ++seed) {
+    const Case c = random_case(seed, 10 + static_cast<int>(seed % 37), 8 + static_cast<int>(seed % 29));
+    const PlanningProblem p{&c.map, c.start, c.goal, 0};
+    const PlanResult r = reused.plan(p);
+    const double expected = oracle_cost(c, 0.5f, false);
+    ASSERT_EQ(r.reached_goal, std::isfinite(expected)) << "seed " << seed;
+    if (std::isfinite(expected)) {
+      EXPECT_NEAR(r.cost, expected, 1e-9) << "seed " << seed;
+    }
+    AStar fresh("astar", AStarParams{.corner_cutting = false});
+    const PlanResult f = fresh.plan(p);
+    EXPECT_EQ(r.path, f.path) << "seed " << seed;
+    EXPECT_EQ(r.stats.expanded, f.stats.expanded) << "seed " << seed;
+    EXPECT_EQ(r.stats.generated, f.stats.generated) << "seed " << seed;
+  }
+}
+
 TEST(AStar, WorkspaceIsReusedAcrossPlansWithSameResults) {
   const Case c = random_case(42, 60, 60);
   AStar astar("astar", AStarParams{.threshold = 0.4f});
@@ -160,6 +191,28 @@ TEST(AStar, OpenGridExpandsOnlyThePath) {
   EXPECT_GE(r.stats.expanded, 50u);
   EXPECT_LE(r.stats.expanded, 75u);
   EXPECT_NEAR(r.cost, 20 * core::kSqrt2 + 29, 1e-9);
+}
+
+// The option changes the order, not the optimal cost: on random maps both orders find the
+// Dijkstra-checked cost, and on some of them they expand different counts (a
+// test that the parameter reaches the search loop at all).
+TEST(AStar, ImmediateExpansionOffChangesOnlyTheTieOrder) {
+  int differed = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const Case c = random_case(seed, 40, 30);
+    const PlanningProblem p{&c.map, c.start, c.goal, 0};
+    AStar lifo("astar", AStarParams{.corner_cutting = false});
+    AStar heap("astar", AStarParams{.corner_cutting = false, .immediate_expansion = false});
+    const PlanResult a = lifo.plan(p), b = heap.plan(p);
+    const double expected = oracle_cost(c, 0.5f, false);
+    ASSERT_EQ(a.reached_goal, std::isfinite(expected));
+    ASSERT_EQ(b.reached_goal, std::isfinite(expected));
+    if (!std::isfinite(expected)) continue;
+    EXPECT_NEAR(a.cost, expected, 1e-9);
+    EXPECT_NEAR(b.cost, expected, 1e-9);
+    differed += a.stats.expanded != b.stats.expanded;
+  }
+  EXPECT_GT(differed, 0);
 }
 
 }  // namespace

@@ -35,9 +35,14 @@ struct GridWorkspace {
   std::uint32_t generation = 0;
   std::vector<std::uint32_t> lifo;  // scratch stack of the A* core's immediate expansion
 
-  // Makes room for n cells and starts a new search.
+  // Makes room for n cells and starts a new search. A grid larger than the arrays gets fresh zeroed
+  // ones; a grid that fits is planned in the arrays as they are: every stamp in them is from an
+  // earlier search, so below the generation started here (untouched), and a slot is written before
+  // it is read. Keeping them keeps the release of a large grid's pages (an munmap of every touched
+  // page) out of the first query on the next, smaller one (docs/benchmarks.md); the arrays stay
+  // at the largest grid planned until the workspace goes.
   void begin(std::size_t n) {
-    if (cell.size() != n) {
+    if (n > cell.size()) {
       resize_untouched(n);
       generation = 0;
     }
@@ -47,13 +52,17 @@ struct GridWorkspace {
     }
   }
   // Initialises cell i for this search if it has not been touched yet.
-  void touch(std::uint32_t i) {
-    SearchCell& c = cell[i];
-    if (c.stamp != generation) {
-      c.stamp = generation;
+  void touch(std::uint32_t i) { touch(cell.data(), heap_pos.data(), generation, i); }
+  // The same on the arrays' pointers and the generation, which a search loop keeps in locals (its
+  // stores through them would otherwise make the compiler reload the members after each one).
+  [[gnu::always_inline]] static void touch(SearchCell* cells, std::int32_t* positions, std::uint32_t gen,
+                                           std::uint32_t i) {
+    SearchCell& c = cells[i];
+    if (c.stamp != gen) {
+      c.stamp = gen;
       c.g = std::numeric_limits<double>::infinity();
       c.parent = kNoParent;
-      heap_pos[i] = kNotQueued;
+      positions[i] = kNotQueued;
     }
   }
   bool touched(std::uint32_t i) const { return cell[i].stamp == generation; }
