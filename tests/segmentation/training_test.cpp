@@ -351,7 +351,12 @@ TEST(SegmentationTraining, RecipeNamesAndBadValuesAreChecked) {
   EXPECT_EQ(parse_schedule("cosine"), Schedule::cosine);
   EXPECT_THROW(parse_loss("focal"), InputError);
   EXPECT_THROW(parse_schedule("step"), InputError);
-  EXPECT_THROW(validate(training_profile("cpu", Architecture::deeplabv3plus, 0).model), InputError);
+  // DeepLabV3+ on the plain encoder is valid, at output stride 8 with rates scaled to its window.
+  const ModelConfig plain_deeplab = training_profile("cpu", Architecture::deeplabv3plus, 0).model;
+  EXPECT_NO_THROW(validate(plain_deeplab));
+  EXPECT_EQ(plain_deeplab.output_stride, 8);
+  EXPECT_EQ(plain_deeplab.atrous_rates, (std::vector<int>{4, 8, 12}));
+  EXPECT_THROW(validate(training_profile("cpu", Architecture::deeplabv3plus, 101).model), InputError);
   TrainConfig c = training_profile("smoke", Architecture::unet, 0);
   c.device = "cpu";
   c.loss = Loss::bce_dice;
