@@ -36,9 +36,10 @@ mkdir -p "$out"
 
 start=$(date +%s)
 stage() { echo "== [$(( ($(date +%s) - start) / 60 )) min] $*"; }
-# The members: a plain U-Net (no ResNet: it learns from random weights on a CPU) and DeepLabV3+ on
-# ResNet-18 (the smallest ResNet; see docs/segmentation.md for what deeper encoders cost here).
-members=("unet plain" "deeplabv3plus resnet18")
+# The members: a plain U-Net and DeepLabV3+ on the plain encoder (no ResNet: from random weights on a
+# CPU, a ResNet-18 DeepLabV3+ stalls near 34 % test IoU where the plain one reaches 45 %;
+# docs/segmentation.md, "DeepLabV3+ on a plain encoder").
+members=("unet plain" "deeplabv3plus plain")
 for i in "${!members[@]}"; do
   read -r arch encoder <<<"${members[$i]}"
   resume=()
@@ -48,9 +49,9 @@ for i in "${!members[@]}"; do
     --profile cpu --out "$out/$arch" --threads "$threads" --device cpu "${epochs[@]}" "${resume[@]}"
 done
 
-stage "predicting the MRD test split with both members and their max ensemble"
+stage "predicting the MRD test split with both members and their max ensemble (test-time flips)"
 "$cli" segment predict --model "$out/unet/model.pt" --model "$out/deeplabv3plus/model.pt" \
-  --images "$data/mrd/png/test" --out "$out/pred" --device cpu
+  --images "$data/mrd/png/test" --out "$out/pred" --device cpu --flips
 stage "scoring (Table I)"
 "$cli" segment eval --pred "$out/pred" --dataset mrd --split test --data "$data" --out "$out/eval"
 
