@@ -38,18 +38,18 @@ torch::Tensor AsppImpl::forward(torch::Tensor x) {
 
 DeepLabV3Plus::DeepLabV3Plus(const ModelConfig& config) {
   std::vector<int> enc;
-  int aspp_channels = kAsppChannels, low_level_channels = kLowLevelChannels;
+  int aspp_channels = kAsppChannels, low_level_channels = kLowLevelChannels, fuse_channels = kAsppChannels;
   if (config.encoder_depth == 0) {
     plain_ = register_module("encoder", PlainEncoder(config.base_width, config.output_stride));
     enc = plain_->stage_channels();
     aspp_channels = 8 * config.base_width;
     low_level_channels = 2 * config.base_width;
+    fuse_channels = 4 * config.base_width;
     low_level_stage_ = 0;  // stride 2
   } else {
     resnet_ = register_module("encoder", ResNetEncoder(config.encoder_depth, config.output_stride));
     enc = resnet_->stage_channels();
   }
-  const int fuse_channels = config.encoder_depth == 0 ? 4 * config.base_width : kAsppChannels;
   aspp_ = register_module("aspp", Aspp(enc[4], aspp_channels, config.atrous_rates));
   low_level_ = register_module("low_level", conv_bn_relu(enc[low_level_stage_], low_level_channels, 1));
   // Two conv-BN-ReLU units, flattened (a Sequential cannot hold Sequentials).
