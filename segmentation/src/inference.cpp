@@ -64,13 +64,11 @@ cv::Mat to_mat(const torch::Tensor& probability_hw) {
 
 // P(traversable) of a batch, (N, H, W); with `flips`, the mean over the four mirror images.
 torch::Tensor batch_probability(SegmentationNetwork& net, const torch::Tensor& batch, bool flips) {
-  if (!flips) return traversable_probability(net, batch);
   torch::Tensor sum = traversable_probability(net, batch);
-  // Dimensions of the (N, 3, H, W) input; the (N, H, W) output mirrors back along one less.
-  for (const std::vector<int64_t>& dims : {std::vector<int64_t>{3}, {2}, {2, 3}}) {
-    std::vector<int64_t> out_dims;
-    for (int64_t d : dims) out_dims.push_back(d - 1);
-    sum += traversable_probability(net, batch.flip(dims)).flip(out_dims);
+  if (!flips) return sum;
+  // Counted from the end, W is -1 and H is -2 in both the (N, 3, H, W) input and the (N, H, W) output.
+  for (const std::vector<int64_t>& dims : {std::vector<int64_t>{-1}, {-2}, {-2, -1}}) {
+    sum += traversable_probability(net, batch.flip(dims)).flip(dims);
   }
   return sum / 4.0;
 }
