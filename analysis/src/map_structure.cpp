@@ -39,9 +39,13 @@ cv::Mat component_labels(const core::ProbabilityGrid& p, float threshold,
   return labels;
 }
 
-std::size_t count_connected(const cv::Mat& labels, const std::vector<std::pair<core::Cell, core::Cell>>& problems) {
+// Problems whose start and goal share a label; with `endpoints_at`, only those whose start and
+// goal also have M >= endpoints_at.
+std::size_t count_connected(const cv::Mat& labels, const std::vector<std::pair<core::Cell, core::Cell>>& problems,
+                            const core::ProbabilityGrid* p = nullptr, float endpoints_at = 0.0f) {
   std::size_t n = 0;
   for (const auto& [start, goal] : problems) {
+    if (p && ((*p)[start] < endpoints_at || (*p)[goal] < endpoints_at)) continue;
     n += labels.at<int>(start.y, start.x) == labels.at<int>(goal.y, goal.x);
   }
   return n;
@@ -106,8 +110,11 @@ MapStructure measure_map_structure(const core::ProbabilityGrid& probability, con
   }
   MapStructure s;
   s.problems = problems.size();
-  s.connected_at_05 = count_connected(component_labels(probability, 0.5f, problems), problems);
-  s.connected_at_03 = count_connected(component_labels(probability, 0.3f, problems), problems);
+  for (const float threshold : {0.5f, 0.3f}) {
+    const cv::Mat labels = component_labels(probability, threshold, problems);
+    (threshold == 0.5f ? s.connected_at_05 : s.connected_at_03) = count_connected(labels, problems);
+    (threshold == 0.5f ? s.solvable_at_05 : s.solvable_at_03) = count_connected(labels, problems, &probability, threshold);
+  }
 
   const core::BinaryGrid centre = thin_to_centre_lines(truth);
   cv::Mat gaps = cv::Mat::zeros(truth.height(), truth.width(), CV_8U);
@@ -133,12 +140,14 @@ MapStructure measure_map_structure(const core::ProbabilityGrid& probability, con
 MapStructureSummary summarise(const std::vector<MapStructure>& images) {
   MapStructureSummary out;
   out.images = images.size();
-  std::size_t connected05 = 0, connected03 = 0, centre = 0, background = 0;
+  std::size_t connected05 = 0, connected03 = 0, solvable05 = 0, solvable03 = 0, centre = 0, background = 0;
   std::vector<int> gaps, blobs;
   for (const MapStructure& s : images) {
     out.problems += s.problems;
     connected05 += s.connected_at_05;
     connected03 += s.connected_at_03;
+    solvable05 += s.solvable_at_05;
+    solvable03 += s.solvable_at_03;
     centre += s.centre_line_cells;
     background += s.background_cells;
     gaps.insert(gaps.end(), s.gap_lengths.begin(), s.gap_lengths.end());
@@ -151,6 +160,8 @@ MapStructureSummary summarise(const std::vector<MapStructure>& images) {
   };
   out.connected_at_05 = per(connected05, out.problems, 1.0);
   out.connected_at_03 = per(connected03, out.problems, 1.0);
+  out.solvable_at_05 = per(solvable05, out.problems, 1.0);
+  out.solvable_at_03 = per(solvable03, out.problems, 1.0);
   out.gaps_per_1000_cells = per(gaps.size(), centre, 1000.0);
   out.gap_median = quantile(gaps, 0.5), out.gap_mean = mean(gaps), out.gap_p90 = quantile(gaps, 0.9);
   out.false_positives_per_100k = per(blobs.size(), background, 1e5);
@@ -164,6 +175,8 @@ nlohmann::json to_json(const MapStructureSummary& s) {
           {"problems", s.problems},
           {"connected_at_05", s.connected_at_05},
           {"connected_at_03", s.connected_at_03},
+          {"solvable_at_05", s.solvable_at_05},
+          {"solvable_at_03", s.solvable_at_03},
           {"gaps_per_1000_cells", s.gaps_per_1000_cells},
           {"gap_median", s.gap_median},
           {"gap_mean", s.gap_mean},

@@ -82,25 +82,32 @@ TEST(MapStructure, FalsePositiveBlobsAreCountedBySize) {
   std::sort(sizes.begin(), sizes.end());
   EXPECT_EQ(sizes, (std::vector<int>{1, 4, 9}));
   EXPECT_TRUE(s.gap_lengths.empty());
-  // A start or goal on a blocked cell still counts as passable, as the planners treat it.
+  // A start or goal on a blocked cell counts as passable for `connected`, not for `solvable`.
   const MapStructure one = measure_map_structure(p, truth, {{{0, 20}, {3, 3}}});
   EXPECT_EQ(one.connected_at_05, 0u);  // the blob is not joined to the road
   const MapStructure two = measure_map_structure(p, truth, {{{3, 3}, {4, 2}}});
   EXPECT_EQ(two.connected_at_05, 1u);
+  EXPECT_EQ(two.solvable_at_05, 1u);
+  const MapStructure blocked_goal = measure_map_structure(p, truth, {{{3, 3}, {5, 3}}});  // (5, 3) is at 0.2
+  EXPECT_EQ(blocked_goal.connected_at_05, 1u);
+  EXPECT_EQ(blocked_goal.solvable_at_05, 0u);
+  EXPECT_EQ(blocked_goal.solvable_at_03, 0u);
 }
 
 TEST(MapStructure, SummariesPoolImagesAndQuantilesAreNearestRank) {
   MapStructure a, b;
-  a.problems = 3, a.connected_at_05 = 1, a.connected_at_03 = 3;
+  a.problems = 3, a.connected_at_05 = 1, a.connected_at_03 = 3, a.solvable_at_05 = 0, a.solvable_at_03 = 2;
   a.centre_line_cells = 400, a.gap_lengths = {1, 2, 3};
   a.background_cells = 50000, a.false_positive_sizes = {10};
-  b.problems = 1, b.connected_at_05 = 1, b.connected_at_03 = 1;
+  b.problems = 1, b.connected_at_05 = 1, b.connected_at_03 = 1, b.solvable_at_05 = 1, b.solvable_at_03 = 1;
   b.centre_line_cells = 600, b.gap_lengths = {4, 100};
   b.background_cells = 50000, b.false_positive_sizes = {20, 30};
   const auto s = summarise({a, b});
   EXPECT_EQ(s.images, 2u);
   EXPECT_DOUBLE_EQ(s.connected_at_05, 0.5);
   EXPECT_DOUBLE_EQ(s.connected_at_03, 1.0);
+  EXPECT_DOUBLE_EQ(s.solvable_at_05, 0.25);
+  EXPECT_DOUBLE_EQ(s.solvable_at_03, 0.75);
   EXPECT_DOUBLE_EQ(s.gaps_per_1000_cells, 5.0);  // 5 gaps on 1000 cells
   EXPECT_DOUBLE_EQ(s.gap_median, 3);
   EXPECT_DOUBLE_EQ(s.gap_mean, 22);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "support/oracles.hpp"
+#include "urabench/analysis/map_structure.hpp"
 #include "urabench/analysis/metrics.hpp"
 #include "urabench/core/error.hpp"
 #include "urabench/planners/registry.hpp"
@@ -95,6 +96,29 @@ TEST_P(AStarOracle, CostEqualsDijkstraOnRandomMaps) {
   EXPECT_GT(unsolved, 5);
 }
 INSTANTIATE_TEST_SUITE_P(CornerRules, AStarOracle, ::testing::Values(true, false));
+
+// The map statistic `solvable_at_*` (analysis/map_structure) claims to count exactly the problems
+// that A* with corner cutting solves at 0.5 and A** at 0.3; the planners are its oracle here.
+TEST(AStar, SolvesExactlyTheProblemsThatTheMapStructureCallsSolvable) {
+  int solved = 0, refused_endpoint = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const Case c = random_case(seed, 20 + static_cast<int>(seed % 23), 15 + static_cast<int>(seed % 17));
+    const core::BinaryGrid unused_truth(c.map.width(), c.map.height());
+    const auto s = analysis::measure_map_structure(c.map, unused_truth, {{c.start, c.goal}});
+    const PlanningProblem p{&c.map, c.start, c.goal, 0};
+    const bool at_05 = AStar("astar", AStarParams{.threshold = 0.5f, .corner_cutting = true}).plan(p).reached_goal;
+    const bool at_03 = AStar("astar30", AStarParams{.threshold = 0.3f, .corner_cutting = true}).plan(p).reached_goal;
+    EXPECT_EQ(s.solvable_at_05, at_05 ? 1u : 0u) << "seed " << seed;
+    EXPECT_EQ(s.solvable_at_03, at_03 ? 1u : 0u) << "seed " << seed;
+    EXPECT_LE(s.solvable_at_05, s.connected_at_05) << "seed " << seed;
+    solved += at_05;
+    refused_endpoint += s.connected_at_05 > s.solvable_at_05;
+  }
+  // Both outcomes occur, and so do problems joined only through a blocked start or goal.
+  EXPECT_GT(solved, 10);
+  EXPECT_LT(solved, 190);
+  EXPECT_GT(refused_endpoint, 0);
+}
 
 TEST(AStar, WeightedAndAuthorsHeuristicsStayWithinExpectedBounds) {
   for (std::uint64_t seed = 1; seed <= 100; ++seed) {

@@ -198,13 +198,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
                                m.images, m.recall, m.iou_traversable, m.mean_iou, m.mean_probability_traversable,
                                m.mean_probability_blocked);
     }
-    std::cout << "\n| dataset/split | problems | connected at 0.5 | at 0.3 | gaps per 1000 centre-line cells | gap "
-                 "median / mean / p90 | false-positive blobs per 100k | blob median / mean / p90 |\n"
-                 "|---|---|---|---|---|---|---|---|\n";
+    std::cout << "\n| dataset/split | problems | connected at 0.5 | at 0.3 | solvable at 0.5 | at 0.3 | gaps per 1000 "
+                 "centre-line cells | gap median / mean / p90 | false-positive blobs per 100k | blob median / mean / p90 |\n"
+                 "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& [name, j] : structure.items()) {
-      std::cout << fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.2f} | {:.0f} / {:.1f} / {:.0f} | {:.1f} | {:.0f} / {:.1f} / {:.0f} |\n",
+      std::cout << fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.0f} / {:.1f} / {:.0f} | {:.1f} | {:.0f} / {:.1f} / {:.0f} |\n",
                                name, j.at("problems").get<std::size_t>(), j.at("connected_at_05").get<double>(),
-                               j.at("connected_at_03").get<double>(), j.at("gaps_per_1000_cells").get<double>(),
+                               j.at("connected_at_03").get<double>(), j.at("solvable_at_05").get<double>(),
+                               j.at("solvable_at_03").get<double>(), j.at("gaps_per_1000_cells").get<double>(),
                                j.at("gap_median").get<double>(), j.at("gap_mean").get<double>(),
                                j.at("gap_p90").get<double>(), j.at("false_positives_per_100k").get<double>(),
                                j.at("false_positive_median").get<double>(), j.at("false_positive_mean").get<double>(),

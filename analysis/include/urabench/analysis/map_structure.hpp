@@ -16,9 +16,14 @@ namespace urabench::analysis {
 
 // One image's map against its ground truth.
 struct MapStructure {
-  // Problems whose start and goal lie in one 8-connected component of {M >= threshold} (start and
-  // goal counted passable, as the planners treat them), at the planners' thresholds 0.5 and 0.3.
+  // Problems whose start and goal lie in one 8-connected component of {M >= threshold}, start and
+  // goal counted passable (whether the roads between them are joined), at the planners' thresholds
+  // 0.5 and 0.3.
   std::size_t problems = 0, connected_at_05 = 0, connected_at_03 = 0;
+  // The same with start and goal themselves at M >= threshold: the problems that A* with corner
+  // cutting (threshold 0.5) and A** (0.3) solve, since both refuse a blocked start or goal. On a
+  // network's maps the endpoints are rarely blocked; on simulated maps often (issue 21).
+  std::size_t solvable_at_05 = 0, solvable_at_03 = 0;
   // The ground truth's centre lines (its one-cell-wide skeleton, Zhang-Suen thinning) and, along
   // them, the gaps: 8-connected runs of centre-line cells with M < 0.5, as lengths in cells.
   std::size_t centre_line_cells = 0;
@@ -40,6 +45,7 @@ core::BinaryGrid thin_to_centre_lines(const core::BinaryGrid& mask);
 struct MapStructureSummary {
   std::size_t images = 0, problems = 0;
   double connected_at_05 = 0, connected_at_03 = 0;  // fractions of the problems
+  double solvable_at_05 = 0, solvable_at_03 = 0;    // fractions of the problems
   double gaps_per_1000_cells = 0;                   // gaps per 1000 centre-line cells
   double gap_median = 0, gap_mean = 0, gap_p90 = 0;  // cells
   double false_positives_per_100k = 0;              // blobs per 100 000 background cells
