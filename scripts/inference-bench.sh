@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Speed and peak memory of segmentation inference (issue 21, part 5), on this machine's cores:
 # `urabench segment predict` on one 1500 px MRD test tile and on one 1024 px scene, per member
-# and for the max ensemble, REPS times each (medians); then the prediction cache: the same images
+# and for the max ensemble, without and with test-time flips (--flips: four passes an image), REPS
+# times each (medians); then the prediction cache (with flips, as the experiment predicts): the same images
 # predicted cold and again from the cache, which is what a second run of
 # experiments/paper-mrd-model.toml does (the model source uses the same cache keys).
 #   scripts/inference-bench.sh [MODELS_DIR (default models/mrd)] [REPS (default 5)]
@@ -38,8 +39,8 @@ predict() {
 
 echo "Inference on $(nproc) cores, $(date -u +%F), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown); medians of $reps runs"
 echo
-echo "| image | models | network s | process s | peak MB |"
-echo "|---|---|---:|---:|---:|"
+echo "| image | models | flips | network s | process s | peak MB |"
+echo "|---|---|---|---:|---:|---:|"
 for image in "$mrd" "$scene"; do
   label=$([[ $image == "$mrd" ]] && echo "MRD tile $(basename "$image")" || echo "1024 px synthetic scene")
   for set in unet deeplabv3plus ensemble; do
@@ -47,21 +48,25 @@ for image in "$mrd" "$scene"; do
       ensemble) args=(--model "$models/unet/model.pt" --model "$models/deeplabv3plus/model.pt") ;;
       *) args=(--model "$models/$set/model.pt") ;;
     esac
-    : >"$work/samples"
-    for ((r = 0; r < reps; ++r)); do predict "${args[@]}" --images "$image" --no-cache >>"$work/samples"; done
-    printf "| %s | %s | %.2f | %.2f | %.0f |\n" "$label" "$set" \
-      "$(cut -d' ' -f1 "$work/samples" | median)" "$(cut -d' ' -f2 "$work/samples" | median)" \
-      "$(cut -d' ' -f3 "$work/samples" | median | awk '{ print $1 / 1024 }')"
+    for flips in no yes; do
+      extra=()
+      [[ $flips == yes ]] && extra=(--flips)
+      : >"$work/samples"
+      for ((r = 0; r < reps; ++r)); do predict "${args[@]}" "${extra[@]}" --images "$image" --no-cache >>"$work/samples"; done
+      printf "| %s | %s | %s | %.2f | %.2f | %.0f |\n" "$label" "$set" "$flips" \
+        "$(cut -d' ' -f1 "$work/samples" | median)" "$(cut -d' ' -f2 "$work/samples" | median)" \
+        "$(cut -d' ' -f3 "$work/samples" | median | awk '{ print $1 / 1024 }')"
+    done
   done
 done
 
 # The cache: four MRD test tiles, both members, cold then warm.
 mkdir -p "$work/four"
 find "$data/mrd/png/test" -maxdepth 1 -name '*.png' | sort | head -n 4 | while read -r f; do ln -s "$f" "$work/four/"; done
-ens=(--model "$models/unet/model.pt" --model "$models/deeplabv3plus/model.pt" --images "$work/four" --cache "$work/cache")
+ens=(--model "$models/unet/model.pt" --model "$models/deeplabv3plus/model.pt" --images "$work/four" --cache "$work/cache" --flips)
 seconds() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N); awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }'; }
 cold=$(seconds "$cli" segment predict --device cpu --out "$work/cold" "${ens[@]}")
 warm=$(seconds "$cli" segment predict --device cpu --out "$work/warm" "${ens[@]}")
 echo
-printf "Prediction cache, 4 MRD tiles, both members: cold %.2f s, from the cache %.2f s (%.1f %% of cold, process start and model loading included)\n" \
+printf "Prediction cache, 4 MRD tiles, both members, flips: cold %.2f s, from the cache %.2f s (%.1f %% of cold, process start and model loading included)\n" \
   "$cold" "$warm" "$(awk -v w="$warm" -v c="$cold" 'BEGIN { print 100 * w / c }')"
