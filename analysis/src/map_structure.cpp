@@ -110,11 +110,12 @@ MapStructure measure_map_structure(const core::ProbabilityGrid& probability, con
   }
   MapStructure s;
   s.problems = problems.size();
-  for (const float threshold : {0.5f, 0.3f}) {
-    const cv::Mat labels = component_labels(probability, threshold, problems);
-    (threshold == 0.5f ? s.connected_at_05 : s.connected_at_03) = count_connected(labels, problems);
-    (threshold == 0.5f ? s.solvable_at_05 : s.solvable_at_03) = count_connected(labels, problems, &probability, threshold);
-  }
+  const cv::Mat labels_05 = component_labels(probability, 0.5f, problems);
+  const cv::Mat labels_03 = component_labels(probability, 0.3f, problems);
+  s.connected_at_05 = count_connected(labels_05, problems);
+  s.connected_at_03 = count_connected(labels_03, problems);
+  s.solvable_at_05 = count_connected(labels_05, problems, &probability, 0.5f);
+  s.solvable_at_03 = count_connected(labels_03, problems, &probability, 0.3f);
 
   const core::BinaryGrid centre = thin_to_centre_lines(truth);
   cv::Mat gaps = cv::Mat::zeros(truth.height(), truth.width(), CV_8U);
