@@ -14,6 +14,13 @@ struct ThresholdCost {
   float threshold;
   bool passable(std::uint32_t i) const { return probability[i] >= threshold; }
   double cost(std::uint32_t, double step_length) const { return step_length; }
+  // best_first_search's hint: the map cells above and below t, which t's expansion will test.
+  void prefetch_rows(std::uint32_t t, int width) const {
+    const auto at = reinterpret_cast<std::uintptr_t>(probability) + std::uintptr_t{t} * sizeof(float);
+    const auto row = static_cast<std::uintptr_t>(width) * sizeof(float);
+    __builtin_prefetch(reinterpret_cast<const void*>(at - row));
+    __builtin_prefetch(reinterpret_cast<const void*>(at + row));
+  }
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "urabench/core/neighbourhood.hpp"
 #include "urabench/planners/planner.hpp"
 #include "urabench/planners/search/grid_workspace.hpp"
+#include "urabench/planners/search/index_divider.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
 #include "urabench/planners/search/radix_heap.hpp"
 
@@ -82,6 +83,25 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
   SearchCell* const cell = ws.cell.data();
   std::int32_t* const heap_pos = ws.heap_pos.data();
   const std::uint32_t generation = ws.generation;
+  // A state just queued is often expanded soon (f-ties pop LIFO), and its expansion reads the
+  // records, slots and (where the model offers prefetch_rows) the map cells of the rows above and
+  // below it, which the current expansion has not touched: cache misses that stalled the loop on
+  // large maps (docs/benchmarks.md, "the maze"). Asking for them here overlaps them with the rest of
+  // this expansion. Hints only: an address off the grid is never dereferenced.
+  const auto prefetch_neighbourhood = [&](std::uint32_t t) __attribute__((always_inline)) {
+    const auto rec = reinterpret_cast<std::uintptr_t>(cell) + std::uintptr_t{t} * sizeof(SearchCell);
+    const auto row = static_cast<std::uintptr_t>(width) * sizeof(SearchCell);
+    __builtin_prefetch(reinterpret_cast<const void*>(rec - row - sizeof(SearchCell)));
+    __builtin_prefetch(reinterpret_cast<const void*>(rec - row + sizeof(SearchCell)));
+    __builtin_prefetch(reinterpret_cast<const void*>(rec + row - sizeof(SearchCell)));
+    __builtin_prefetch(reinterpret_cast<const void*>(rec + row + sizeof(SearchCell)));
+    const auto pos = reinterpret_cast<std::uintptr_t>(heap_pos) + std::uintptr_t{t} * sizeof(std::int32_t);
+    const auto prow = static_cast<std::uintptr_t>(width) * sizeof(std::int32_t);
+    __builtin_prefetch(reinterpret_cast<const void*>(pos - prow));
+    __builtin_prefetch(reinterpret_cast<const void*>(pos + prow));
+    if constexpr (requires { model.prefetch_rows(t, width); }) model.prefetch_rows(t, width);
+  };
+  const IndexDivider columns(static_cast<std::uint32_t>(width));
   const bool fast_expansion = options.immediate_expansion && options.consistent_heuristic && options.weight == 1.0;
   std::vector<std::uint32_t>& lifo = ws.lifo;
   lifo.clear();
@@ -100,8 +120,8 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
     heap_pos[s] = kClosed;
     ++result.stats.expanded;
     if (s == goal_i) break;
-    const int sx = static_cast<int>(s % static_cast<std::uint32_t>(width));
-    const int sy = static_cast<int>(s / static_cast<std::uint32_t>(width));
+    const int sx = static_cast<int>(columns.remainder(s));
+    const int sy = static_cast<int>(columns.quotient(s));
     const double gs = cell[s].g;
     const auto relax = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
       GridWorkspace::touch(cell, heap_pos, generation, t);
@@ -123,6 +143,7 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
         } else {
           open.push_or_update(t, {ft, static_cast<float>(ht)});
         }
+        prefetch_neighbourhood(t);
       }
     };
     const unsigned moves = core::legal_moves(s, sx, sy, width, height, options.corners,

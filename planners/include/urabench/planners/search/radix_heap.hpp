@@ -147,7 +147,7 @@ class RadixHeap {
     const Entry* end() const noexcept { return data_.data() + size_; }
     void pop_back() noexcept { --size_; }
     void clear() noexcept { size_ = 0; }
-    void push_back(const Entry& e) {
+    [[gnu::always_inline]] void push_back(const Entry& e) {
       if (size_ == data_.size()) [[unlikely]] grow();
       data_[size_++] = e;
     }
@@ -197,12 +197,14 @@ class RadixHeap {
     std::uint64_t least = radix_(from.front().key);
     for (const Entry& e : from) least = radix_(e.key) < least ? radix_(e.key) : least;
     last_ = least;
-    // append() inlined on locals: the entry stores may alias the members, which the compiler would
-    // otherwise reload for every entry moved (refills are much of A*'s time where f spreads widely).
+    // append() inlined on locals: the entry and size stores may alias the members (last_ is a
+    // size_t's type), which the compiler would otherwise reload for every entry moved (refills are
+    // much of A*'s time where f spreads widely).
     std::int32_t* const pos = pos_->data();
     std::uint64_t occupied = occupied_ & ~(std::uint64_t{1} << (b - 1));
     for (const Entry& e : from) {
-      const unsigned to = bucket_of(radix_(e.key));
+      const std::uint64_t r = radix_(e.key);
+      const unsigned to = r <= least ? 0u : static_cast<unsigned>(std::bit_width(r ^ least));
       Bucket& bucket = buckets_[to];
       pos[e.id] = slot(to, bucket.size());
       bucket.push_back(e);
