@@ -117,22 +117,22 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
     } else {
       break;
     }
-    heap_pos[s] = kClosed;
+    cell[s].stamp = generation + 1;  // CLOSED (GridWorkspace)
     ++result.stats.expanded;
     if (s == goal_i) break;
     const int sx = static_cast<int>(columns.remainder(s));
     const int sy = static_cast<int>(columns.quotient(s));
     const double gs = cell[s].g;
     const auto relax = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
-      GridWorkspace::touch(cell, heap_pos, generation, t);
       SearchCell& c = cell[t];
-      const std::int32_t pos = heap_pos[t];
-      if (pos == kClosed) return;
+      if (c.stamp == generation + 1) return;  // CLOSED
+      GridWorkspace::touch(cell, heap_pos, generation, t);
       const double gt = gs + model.cost(t, step.length);
       if (gt < c.g) {
         c.g = gt;
         c.parent = static_cast<std::int32_t>(s);
         ++result.stats.generated;
+        const std::int32_t pos = heap_pos[t];
         if (pos == kInLifo) return;  // already due for expansion; it will use the new g
         const double ht = h(sx + step.dx, sy + step.dy);
         const double ft = gt + options.weight * ht;
@@ -150,7 +150,7 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
                                              [&](std::uint32_t t) { return model.passable(t); });
     core::for_each_move(s, width, moves, relax);
   }
-  if (ws.touched(goal_i) && ws.heap_pos[goal_i] == kClosed) {
+  if (ws.closed(goal_i)) {
     result.reached_goal = true;
     result.cost = ws.cell[goal_i].g;
     result.path = trace_path(ws, goal_i, width);

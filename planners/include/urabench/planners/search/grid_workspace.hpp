@@ -29,9 +29,14 @@ static_assert(sizeof(SearchCell) == 16);
 // any read. A first search therefore costs what it touches, not O(cells).
 using SearchCellArray = std::vector<SearchCell, ZeroPageAllocator<SearchCell>>;
 
+// A cell's stamp says what this search knows of it: below `generation` untouched (g, parent and
+// heap slot are stale), == generation touched and not expanded, == generation + 1 expanded (CLOSED).
+// CLOSED lives in the stamp because a relaxation reads the stamp anyway: a neighbour already
+// expanded is then rejected without reading its heap slot, another cache line. Each search takes
+// two stamp values.
 struct GridWorkspace {
   SearchCellArray cell;
-  PositionArray heap_pos;  // >= 0 queued, kNotQueued, or kClosed (the queues index it)
+  PositionArray heap_pos;  // >= 0 queued, kNotQueued, kInLifo (best_first.hpp); stale once CLOSED
   std::uint32_t generation = 0;
   std::vector<std::uint32_t> lifo;  // scratch stack of the A* core's immediate expansion
 
@@ -46,26 +51,33 @@ struct GridWorkspace {
       resize_untouched(n);
       generation = 0;
     }
-    if (++generation == 0) {  // wrapped: invalidate everything once every 2^32 searches
+    if (generation >= kLastGeneration) {  // the counter ran out: invalidate everything once every 2^31 searches
       for (SearchCell& c : cell) c.stamp = 0;
-      generation = 1;
+      generation = 0;
     }
+    generation += 2;  // every stamp of earlier searches (at most the last generation + 1) is below it
   }
-  // Initialises cell i for this search if it has not been touched yet.
+  static constexpr std::uint32_t kLastGeneration = std::numeric_limits<std::uint32_t>::max() - 1;  // even
+  // Initialises cell i for this search if it has not been touched yet (untouched: not open, not closed).
   void touch(std::uint32_t i) { touch(cell.data(), heap_pos.data(), generation, i); }
   // The same on the arrays' pointers and the generation, which a search loop keeps in locals (its
   // stores through them would otherwise make the compiler reload the members after each one).
   [[gnu::always_inline]] static void touch(SearchCell* cells, std::int32_t* positions, std::uint32_t gen,
                                            std::uint32_t i) {
     SearchCell& c = cells[i];
-    if (c.stamp != gen) {
+    if (c.stamp - gen > 1u) {
       c.stamp = gen;
       c.g = std::numeric_limits<double>::infinity();
       c.parent = kNoParent;
       positions[i] = kNotQueued;
     }
   }
-  bool touched(std::uint32_t i) const { return cell[i].stamp == generation; }
+  bool touched(std::uint32_t i) const { return cell[i].stamp - generation <= 1u; }
+  bool closed(std::uint32_t i) const { return cell[i].stamp == generation + 1; }
+  void close(std::uint32_t i) { cell[i].stamp = generation + 1; }
+  // For tests: sets the counter as if that many searches had run since the stamps were written
+  // (they are left as they are), so that the sweep at the end of the 32-bit range can be exercised.
+  void set_generation_for_testing(std::uint32_t g) { generation = g; }
   // Fresh zeroed arrays of n cells (every stamp 0), the old ones released first.
   void resize_untouched(std::size_t n) {
     cell = SearchCellArray();
