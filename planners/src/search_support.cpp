@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <unistd.h>
+
 #include "urabench/core/error.hpp"
 #include "urabench/planners/params.hpp"
 #include "urabench/planners/planner.hpp"
@@ -67,6 +69,14 @@ std::string to_string(HeuristicKind kind) {
     case HeuristicKind::octile: break;
   }
   return "octile";
+}
+
+std::size_t level2_cache_bytes() {
+  static const std::size_t bytes = [] {
+    const long l2 = sysconf(_SC_LEVEL2_CACHE_SIZE);
+    return l2 > 0 ? static_cast<std::size_t>(l2) : std::size_t{512} << 10;
+  }();
+  return bytes;
 }
 
 std::vector<core::Cell> trace_path(const GridWorkspace& ws, std::uint32_t goal, int width) {

@@ -87,7 +87,10 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
   // records, slots and (where the model offers prefetch_rows) the map cells of the rows above and
   // below it, which the current expansion has not touched: cache misses that stalled the loop on
   // large maps (docs/benchmarks.md, "the maze"). Asking for them here overlaps them with the rest of
-  // this expansion. Hints only: an address off the grid is never dereferenced.
+  // this expansion. Hints only: an address off the grid is never dereferenced. Only where the
+  // records, slots and map (24 bytes a cell with a float map) outgrow the level-2 cache: below that
+  // the hints were pure cost (arena, 49x49: +10 % planner time; docs/benchmarks.md).
+  const bool prefetch = n * (sizeof(SearchCell) + sizeof(std::int32_t) + sizeof(float)) > level2_cache_bytes();
   const auto prefetch_neighbourhood = [&](std::uint32_t t) __attribute__((always_inline)) {
     const auto rec = reinterpret_cast<std::uintptr_t>(cell) + std::uintptr_t{t} * sizeof(SearchCell);
     const auto row = static_cast<std::uintptr_t>(width) * sizeof(SearchCell);
@@ -143,7 +146,7 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
         } else {
           open.push_or_update(t, {ft, static_cast<float>(ht)});
         }
-        prefetch_neighbourhood(t);
+        if (prefetch) prefetch_neighbourhood(t);
       }
     };
     const unsigned moves = core::legal_moves(s, sx, sy, width, height, options.corners,

@@ -105,6 +105,10 @@ struct [[gnu::packed]] FKey {
 };
 static_assert(sizeof(FKey) == 12);
 
+// This machine's level-2 cache per core in bytes (sysconf; 512 KiB where it does not say), read
+// once. A search whose per-cell arrays fit in it gains nothing from prefetching them.
+std::size_t level2_cache_bytes();
+
 // Walks parents from goal back to the start and returns the cells start..goal.
 std::vector<core::Cell> trace_path(const GridWorkspace& ws, std::uint32_t goal, int width);
 
