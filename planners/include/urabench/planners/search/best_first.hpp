@@ -11,6 +11,7 @@
 #include "urabench/core/neighbourhood.hpp"
 #include "urabench/planners/planner.hpp"
 #include "urabench/planners/search/grid_workspace.hpp"
+#include "urabench/planners/search/index_divider.hpp"
 #include "urabench/planners/search/indexed_heap.hpp"
 #include "urabench/planners/search/radix_heap.hpp"
 
@@ -82,6 +83,28 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
   SearchCell* const cell = ws.cell.data();
   std::int32_t* const heap_pos = ws.heap_pos.data();
   const std::uint32_t generation = ws.generation;
+  // A state just queued is often expanded soon (f-ties pop LIFO), and its expansion reads the
+  // records, slots and (where the model offers prefetch_rows) the map cells of the rows above and
+  // below it, which the current expansion has not touched: cache misses that stalled the loop on
+  // large maps (docs/benchmarks.md, "the maze"). Asking for them here overlaps them with the rest of
+  // this expansion. Hints only: an address off the grid is never dereferenced. Only where the
+  // records, slots and map (24 bytes a cell with a float map) outgrow the level-2 cache: below that
+  // the hints were pure cost (arena, 49x49: +10 % planner time; docs/benchmarks.md).
+  const bool prefetch = n * (sizeof(SearchCell) + sizeof(std::int32_t) + sizeof(float)) > level2_cache_bytes();
+  const auto prefetch_neighbourhood = [&](std::uint32_t t) __attribute__((always_inline)) {
+    const auto rec = reinterpret_cast<std::uintptr_t>(cell) + std::uintptr_t{t} * sizeof(SearchCell);
+    const auto row = static_cast<std::uintptr_t>(width) * sizeof(SearchCell);
+    __builtin_prefetch(reinterpret_cast<const void*>(rec - row - sizeof(SearchCell)));
+    __builtin_prefetch(reinterpret_cast<const void*>(rec - row + sizeof(SearchCell)));
+    __builtin_prefetch(reinterpret_cast<const void*>(rec + row - sizeof(SearchCell)));
+    __builtin_prefetch(reinterpret_cast<const void*>(rec + row + sizeof(SearchCell)));
+    const auto pos = reinterpret_cast<std::uintptr_t>(heap_pos) + std::uintptr_t{t} * sizeof(std::int32_t);
+    const auto prow = static_cast<std::uintptr_t>(width) * sizeof(std::int32_t);
+    __builtin_prefetch(reinterpret_cast<const void*>(pos - prow));
+    __builtin_prefetch(reinterpret_cast<const void*>(pos + prow));
+    if constexpr (requires { model.prefetch_rows(t, width); }) model.prefetch_rows(t, width);
+  };
+  const IndexDivider columns(static_cast<std::uint32_t>(width));
   const bool fast_expansion = options.immediate_expansion && options.consistent_heuristic && options.weight == 1.0;
   std::vector<std::uint32_t>& lifo = ws.lifo;
   lifo.clear();
@@ -97,22 +120,22 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
     } else {
       break;
     }
-    heap_pos[s] = kClosed;
+    cell[s].stamp = generation + 1;  // CLOSED (GridWorkspace)
     ++result.stats.expanded;
     if (s == goal_i) break;
-    const int sx = static_cast<int>(s % static_cast<std::uint32_t>(width));
-    const int sy = static_cast<int>(s / static_cast<std::uint32_t>(width));
+    const int sx = static_cast<int>(columns.remainder(s));
+    const int sy = static_cast<int>(columns.quotient(s));
     const double gs = cell[s].g;
     const auto relax = [&](std::uint32_t t, core::Step step) __attribute__((always_inline)) {
-      GridWorkspace::touch(cell, heap_pos, generation, t);
       SearchCell& c = cell[t];
-      const std::int32_t pos = heap_pos[t];
-      if (pos == kClosed) return;
+      if (c.stamp == generation + 1) return;  // CLOSED
+      GridWorkspace::touch(cell, heap_pos, generation, t);
       const double gt = gs + model.cost(t, step.length);
       if (gt < c.g) {
         c.g = gt;
         c.parent = static_cast<std::int32_t>(s);
         ++result.stats.generated;
+        const std::int32_t pos = heap_pos[t];
         if (pos == kInLifo) return;  // already due for expansion; it will use the new g
         const double ht = h(sx + step.dx, sy + step.dy);
         const double ft = gt + options.weight * ht;
@@ -123,13 +146,14 @@ PlanResult best_first_search(GridWorkspace& ws, OpenList& open, int width, int h
         } else {
           open.push_or_update(t, {ft, static_cast<float>(ht)});
         }
+        if (prefetch) prefetch_neighbourhood(t);
       }
     };
     const unsigned moves = core::legal_moves(s, sx, sy, width, height, options.corners,
                                              [&](std::uint32_t t) { return model.passable(t); });
     core::for_each_move(s, width, moves, relax);
   }
-  if (ws.touched(goal_i) && ws.heap_pos[goal_i] == kClosed) {
+  if (ws.closed(goal_i)) {
     result.reached_goal = true;
     result.cost = ws.cell[goal_i].g;
     result.path = trace_path(ws, goal_i, width);
