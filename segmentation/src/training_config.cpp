@@ -42,8 +42,9 @@ TrainConfig training_profile(std::string_view profile, Architecture architecture
     // right-angle rotations (no resampling, so thin roads keep their edges).
     c.model.image_size = 600;
     c.model.input_size = 192;
-    // The plain U-Net (18 s an epoch here) gained 38.7 -> 50.5 % test IoU from 30 to 90 epochs;
-    // DeepLabV3+ (57 s an epoch) keeps 30, so both members fit the 100-minute budget.
+    // Epochs: the U-Net 90 (30 -> 90 bought it 38.7 -> 50.5 % test IoU), DeepLabV3+ 30 on a ResNet
+    // and 45 on the plain encoder (below). docs/segmentation.md has the epoch times: both members
+    // stay well inside issue 21's 100-minute budget.
     c.epochs = architecture == Architecture::unet ? 90 : 30;
     if (architecture == Architecture::deeplabv3plus && encoder_depth == 0) {
       // The plain encoder at output stride 8: a 192 px window gives 24 x 24 features, so the
