@@ -10,7 +10,7 @@ endif()
 
 urabench_library(segmentation
   SOURCES
-    src/model_config.cpp src/rgb_image.cpp src/mrd_split.cpp src/augmentation.cpp src/metrics.cpp src/road_label_check.cpp
+    src/model_config.cpp src/rgb_image.cpp src/mrd_split.cpp src/label_resize.cpp src/augmentation.cpp src/metrics.cpp src/road_label_check.cpp
     src/segmentation_table.cpp src/ensemble.cpp src/prediction_cache.cpp src/model_source.cpp src/model_source_registration.cpp src/training_config.cpp src/batch_prediction.cpp
     # The translation units that include LibTorch:
     src/resnet_encoder.cpp src/unet.cpp src/plain_unet.cpp src/plain_encoder.cpp src/deeplabv3plus.cpp src/segmentation_model.cpp

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
+#include "urabench/segmentation/label_resize.hpp"
+
 namespace urabench::segmentation {
 namespace {
 
@@ -15,8 +17,8 @@ int uniform_int(int lo, int hi, std::mt19937_64& rng) { return std::uniform_int_
 void resize_all(TrainingSample& s, int size) {
   if (s.rgb.cols == size && s.rgb.rows == size) return;
   cv::resize(s.rgb, s.rgb, {size, size}, 0, 0, cv::INTER_LINEAR);
-  cv::resize(s.label, s.label, {size, size}, 0, 0, cv::INTER_NEAREST);
-  cv::resize(s.valid, s.valid, {size, size}, 0, 0, cv::INTER_NEAREST);
+  s.label = resize_label(s.label, {size, size});
+  s.valid = resize_label(s.valid, {size, size});
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "urabench/core/map_io.hpp"
 #include "urabench/core/npy.hpp"
 #include "urabench/segmentation/ensemble.hpp"
+#include "urabench/segmentation/label_resize.hpp"
 #include "urabench/segmentation/prediction_cache.hpp"
 #include "urabench/segmentation/rgb_image.hpp"
 
@@ -31,8 +32,7 @@ void write_maps(const fs::path& dir, const std::string& stem, const core::Probab
 
 core::BinaryGrid resize_nearest(const core::BinaryGrid& mask, int width, int height) {
   if (mask.width() == width && mask.height() == height) return mask;
-  cv::Mat out;
-  cv::resize(core::to_mat(mask), out, {width, height}, 0, 0, cv::INTER_NEAREST);
+  const cv::Mat out = resize_label(core::to_mat(mask), {width, height});
   core::BinaryGrid g(width, height);
   std::copy(out.datastart, out.dataend, g.data());
   return g;

@@ -16,6 +16,7 @@
 
 #include "model_impl.hpp"
 #include "urabench/core/error.hpp"
+#include "urabench/segmentation/label_resize.hpp"
 #include "urabench/segmentation/metrics.hpp"
 #include "urabench/segmentation/rgb_image.hpp"
 #include "urabench/segmentation/training.hpp"
@@ -43,7 +44,7 @@ TrainingSample prepare(const LabelledImage& image, const ModelConfig& model) {
     const double f = static_cast<double>(model.image_size) / longer;
     const cv::Size size(static_cast<int>(std::lround(s.rgb.cols * f)), static_cast<int>(std::lround(s.rgb.rows * f)));
     cv::resize(s.rgb, s.rgb, size, 0, 0, f < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
-    cv::resize(s.label, s.label, size, 0, 0, cv::INTER_NEAREST);
+    s.label = resize_label(s.label, size);
   }
   s.label = s.label != 0;
   s.label /= 255;

@@ -3,7 +3,7 @@ if(NOT TARGET urabench_segmentation)
   return()
 endif()
 urabench_test(test_segmentation
-  SOURCES metrics_test.cpp model_test.cpp model_file_tensors_test.cpp training_test.cpp data_test.cpp model_source_test.cpp
+  SOURCES label_resize_test.cpp metrics_test.cpp model_test.cpp model_file_tensors_test.cpp training_test.cpp data_test.cpp model_source_test.cpp
     synthetic_scene.hpp
   # LibTorch for model_file_tensors_test.cpp, which writes foreign model files with its archive API.
   DEPS urabench::segmentation urabench::datasets urabench::core torch)
