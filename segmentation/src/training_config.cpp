@@ -43,19 +43,19 @@ TrainConfig training_profile(std::string_view profile, Architecture architecture
     c.model.image_size = 600;
     c.model.input_size = 192;
     // Epochs: the U-Net 90 (30 -> 90 bought it 38.7 -> 50.5 % test IoU), DeepLabV3+ 30 on a ResNet
-    // and 45 on the plain encoder (below). docs/segmentation.md has the epoch times: both members
-    // stay well inside issue 21's 100-minute budget.
+    // and 60 on the plain encoder (below). docs/segmentation.md has the epoch times: both members
+    // stay inside issue 21's 100-minute budget.
     c.epochs = architecture == Architecture::unet ? 90 : 30;
     if (architecture == Architecture::deeplabv3plus && encoder_depth == 0) {
       // The plain encoder at output stride 8: a 192 px window gives 24 x 24 features, so the
       // DeepLabV3+ paper's rates (12/24/36 at stride 8, for 513 px crops) scale to 4/8/12.
       c.model.output_stride = 8;
       c.model.atrous_rates = {4, 8, 12};
-      c.epochs = 45;
+      c.epochs = 60;
     }
     c.batch_size = 4;
     c.learning_rate = 2e-3;
-    // 8 windows an image a epoch, not 4: the 600 px U-Net 50.5 -> 53.3 % test IoU at 90 epochs.
+    // 8 windows an image and epoch, not 4: the 600 px U-Net 50.5 -> 53.3 % test IoU at 90 epochs.
     c.samples_per_image = 8;
     c.loss = Loss::bce_dice;
     c.positive_weight = 3;
