@@ -41,26 +41,31 @@ bool for_disc(const core::BinaryGrid& g, core::Cell c, double r, Visit&& visit) 
 }
 
 // Moves `target` cells of class `from_truth` to the other predicted class, in random discs
-// centred on cells of that class (missed road segments, or false-positive blobs).
+// centred on cells of that class (missed road segments, or false-positive blobs); returns how many
+// moved (fewer where the centres run out).
 // When `depth` is given, each disc's cells get one factor drawn from U(1 - shallow, 1) by
 // `depth_rng` (a stream of its own, so the discs are the same with or without it).
-void flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, const std::vector<std::size_t>& centres,
+std::size_t flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, const std::vector<std::size_t>& centres,
                 std::size_t target, double radius, std::uint8_t from_truth, SplitMix64& rng,
                 double radius_spread, std::vector<float>* depth = nullptr, double shallow = 0.0,
-                SplitMix64* depth_rng = nullptr) {
-  if (centres.empty()) return;
+                SplitMix64* depth_rng = nullptr, const std::vector<float>* keep = nullptr,
+                SplitMix64* keep_rng = nullptr) {
+  if (centres.empty()) return 0;
   const std::uint8_t correct = from_truth;  // a cell still predicted as its true class
   std::size_t flipped = 0;
   for (int stall = 0; flipped < target && stall < 100000;) {
     const std::size_t centre = centres[rng.below(centres.size())];
-    if (pred[centre] != correct) {
+    if (pred[centre] != correct || (keep && keep_rng->uniform() >= (*keep)[centre])) {
       ++stall;
       continue;
     }
     const float factor = depth ? static_cast<float>(std::max(0.1, depth_rng->uniform(1.0 - shallow, 1.0))) : 1.0f;
     const double scale = radius_spread > 0.0 ? std::exp(radius_spread * rng.normal()) : rng.uniform(0.5, 1.5);
     for_disc(truth, truth.cell(centre), std::min(radius * scale, 200.0), [&](std::size_t i) {
-      if (truth.at(i) == from_truth && pred[i] == correct) {
+      // A disc stops at a road much busier than its centre's: a missed side road leaves the through
+      // road it joins.
+      const bool busier = keep && (*keep)[i] < 0.5f * (*keep)[centre];
+      if (truth.at(i) == from_truth && pred[i] == correct && !busier) {
         pred[i] = static_cast<std::uint8_t>(1 - correct);
         if (depth) (*depth)[i] = factor;
         ++flipped;
@@ -68,6 +73,89 @@ void flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, 
       return flipped < target;
     });
   }
+  return flipped;
+}
+
+// Per cell, the probability that a missed disc centred there is kept: exp(-strength * use), where
+// use counts the sampled shortest 8-connected road paths passing within a cell of it, scaled to 1
+// at the most used cell. The paths run from 8 road cells to 16 road cells each (within one
+// component), every other endpoint drawn from the road cells on the map's border where there are
+// any: a road that leaves the tile goes on beyond it, so its end is a through road's, not a
+// dead end's.
+std::vector<float> miss_keep_probability(const core::BinaryGrid& truth, const std::vector<std::size_t>& traversable,
+                                         double strength, SplitMix64& rng) {
+  constexpr int kSources = 8, kTargetsPerSource = 16;
+  constexpr std::int64_t kUnseen = -2, kRoot = -1;
+  const int w = truth.width(), h = truth.height();
+  cv::Mat use(h, w, CV_32F, cv::Scalar(0.0));
+  std::vector<std::int64_t> parent(truth.size());
+  std::vector<std::size_t> queue;
+  queue.reserve(traversable.size());
+  std::vector<std::size_t> border;
+  for (const std::size_t i : traversable) {
+    const core::Cell c = truth.cell(i);
+    if (c.x == 0 || c.y == 0 || c.x == w - 1 || c.y == h - 1) border.push_back(i);
+  }
+  std::uint64_t draws = 0;
+  const auto endpoint = [&] {
+    const auto& from = !border.empty() && draws++ % 2 == 0 ? border : traversable;
+    return from[rng.below(from.size())];
+  };
+  for (int k = 0; k < kSources && !traversable.empty(); ++k) {
+    const std::size_t source = endpoint();
+    std::fill(parent.begin(), parent.end(), kUnseen);
+    parent[source] = kRoot;
+    queue.assign(1, source);
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const core::Cell c = truth.cell(queue[q]);
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const core::Cell n{c.x + dx, c.y + dy};
+          if ((dx == 0 && dy == 0) || !truth.contains(n) || !truth[n]) continue;
+          const std::size_t i = truth.index(n);
+          if (parent[i] != kUnseen) continue;
+          parent[i] = static_cast<std::int64_t>(queue[q]);
+          queue.push_back(i);
+        }
+      }
+    }
+    for (int t = 0; t < kTargetsPerSource; ++t) {
+      const std::size_t target = endpoint();
+      if (parent[target] == kUnseen) continue;  // another component
+      for (auto i = static_cast<std::int64_t>(target); i != kRoot; i = parent[static_cast<std::size_t>(i)]) {
+        const core::Cell c = truth.cell(static_cast<std::size_t>(i));
+        use.at<float>(c.y, c.x) += 1.0f;
+      }
+    }
+  }
+  cv::dilate(use, use, cv::Mat::ones(3, 3, CV_8U));  // over the road's width
+  double most = 0.0;
+  cv::minMaxLoc(use, nullptr, &most);
+  std::vector<float> keep(truth.size(), 1.0f);
+  if (most <= 0.0) return keep;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const core::Cell c = truth.cell(i);
+    keep[i] = static_cast<float>(std::exp(-strength * use.at<float>(c.y, c.x) / most));
+  }
+  return keep;
+}
+
+// The background cells next to (8-connected) a traversable cell.
+std::vector<std::size_t> road_fringe(const core::BinaryGrid& truth) {
+  std::vector<std::size_t> fringe;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth.at(i)) continue;
+    const core::Cell c = truth.cell(i);
+    bool beside = false;
+    for (int dy = -1; dy <= 1 && !beside; ++dy) {
+      for (int dx = -1; dx <= 1 && !beside; ++dx) {
+        const core::Cell n{c.x + dx, c.y + dy};
+        beside = truth.contains(n) && truth[n];
+      }
+    }
+    if (beside) fringe.push_back(i);
+  }
+  return fringe;
 }
 
 // Moves up to `target` traversable cells to the predicted background, those nearest the edge of
@@ -171,18 +259,43 @@ PerceptionErrorModel cpu_ensemble_perception() {
   return m;
 }
 
+PerceptionErrorModel cpu_ensemble_3_perception() {
+  PerceptionErrorModel m;
+  // Searched by hand over ~30 settings with `urabench maps results/mrd-model-third-recipe --source
+  // ...` (results/simulated-calibration.md, "The third recipe's maps").
+  m.recall = 0.70;  // the per-image spread lifts the mean recall to ~0.75
+  m.recall_spread = 0.3;
+  m.iou = 0.78;     // the fixed-point loop ends near 0.756
+  m.miss_radius = 3.0;
+  m.radius_spread = 1.0;
+  m.pinhole_misses = 0.04;
+  m.central_roads = 12;
+  m.shallow_misses = 0.7;
+  m.false_radius = 1.0;
+  m.false_radius_spread = 0.6;
+  m.fringe_positives = 0.7;
+  m.confidence = 0.49;
+  m.positive_confidence = 0.32;
+  m.boundary_blur = 1.0;
+  m.noise = 0.02;
+  return m;
+}
+
 PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   const std::string what = "probability source 'simulated'";
   detail::require_known_keys(config, {"preset", "recall", "recall_spread", "iou", "thin_fraction", "miss_radius", "false_radius", "shallow_misses", "radius_spread", "boundary_blur", "confidence", "positive_confidence",
-                                      "noise", "noise_scale", "calibration_passes"},
+                                      "noise", "noise_scale", "calibration_passes", "central_roads", "fringe_positives", "false_radius_spread", "pinhole_misses"},
                              what);
-  PerceptionErrorModel m = cpu_ensemble_perception();
+  PerceptionErrorModel m = cpu_ensemble_3_perception();
   if (config.contains("preset")) {
     const auto& preset = config.at("preset");
     if (preset == "paper") {
       m = PerceptionErrorModel{};
-    } else if (preset != "cpu-ensemble") {
-      throw core::InputError(fmt::format("{}: unknown preset {} (expected \"cpu-ensemble\" or \"paper\")", what, preset.dump()));
+    } else if (preset == "cpu-ensemble") {
+      m = cpu_ensemble_perception();
+    } else if (preset != "cpu-ensemble-3") {
+      throw core::InputError(fmt::format(
+          "{}: unknown preset {} (expected \"cpu-ensemble\", \"cpu-ensemble-3\" or \"paper\")", what, preset.dump()));
     }
   }
   // Radii and scales in cells; calibration_passes bounds a loop over the whole image.
@@ -200,6 +313,10 @@ PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   detail::read_number(config, "noise", m.noise, core::closed(0.0, 1.0), what);
   detail::read_number(config, "noise_scale", m.noise_scale, core::closed(0.0, 1000.0), what);
   detail::read_number(config, "calibration_passes", m.calibration_passes, core::closed(0, 20), what);
+  detail::read_number(config, "central_roads", m.central_roads, core::closed(0.0, 100.0), what);
+  detail::read_number(config, "fringe_positives", m.fringe_positives, core::closed(0.0, 1.0), what);
+  detail::read_number(config, "pinhole_misses", m.pinhole_misses, core::closed(0.0, 1.0), what);
+  detail::read_number(config, "false_radius_spread", m.false_radius_spread, core::closed(-1.0, 3.0), what);
   return m;
 }
 
@@ -214,6 +331,10 @@ nlohmann::json to_json(const PerceptionErrorModel& m) {
   if (m.shallow_misses > 0.0) j["shallow_misses"] = m.shallow_misses;
   if (m.radius_spread > 0.0) j["radius_spread"] = m.radius_spread;
   if (m.positive_confidence > 0.0) j["positive_confidence"] = m.positive_confidence;
+  if (m.central_roads > 0.0) j["central_roads"] = m.central_roads;
+  if (m.fringe_positives > 0.0) j["fringe_positives"] = m.fringe_positives;
+  if (m.pinhole_misses > 0.0) j["pinhole_misses"] = m.pinhole_misses;
+  if (m.false_radius_spread >= 0.0) j["false_radius_spread"] = m.false_radius_spread;
   return j;
 }
 
@@ -250,25 +371,41 @@ core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const P
     SplitMix64 spread_rng(detail::mix_seed(seed, 5));
     target_recall = std::clamp(model.recall + model.recall_spread * spread_rng.normal(), 0.02, 1.0);
   }
+  std::vector<float> keep;  // only where misses avoid the through roads
+  if (model.central_roads > 0.0) {
+    SplitMix64 use_rng(detail::mix_seed(seed, 7));
+    keep = miss_keep_probability(truth, traversable, model.central_roads, use_rng);
+  }
+  const std::vector<std::size_t> fringe = model.fringe_positives > 0.0 ? road_fringe(truth) : std::vector<std::size_t>{};
   double recall = target_recall, iou = model.iou;
   core::ProbabilityGrid out;
   for (int pass = 0; pass <= model.calibration_passes; ++pass) {
     // The same streams every pass: a pass differs from the last only by its amounts.
     SplitMix64 miss_rng(detail::mix_seed(seed, 1)), false_rng(detail::mix_seed(seed, 2)),
         thin_rng(detail::mix_seed(seed, 4));
-    SplitMix64 depth_rng(detail::mix_seed(seed, 6));
+    SplitMix64 depth_rng(detail::mix_seed(seed, 6)), keep_rng(detail::mix_seed(seed, 8)),
+        fringe_rng(detail::mix_seed(seed, 9)), pinhole_rng(detail::mix_seed(seed, 10));
     std::vector<std::uint8_t> pred(truth.values().begin(), truth.values().end());
     std::vector<float> depth;  // only shallow misses need a per-cell factor
     if (model.shallow_misses > 0.0) depth.assign(truth.size(), 1.0f);
     const auto missed = static_cast<std::size_t>(std::lround((1.0 - recall) * positives));
     const auto thinned = static_cast<std::size_t>(std::lround(model.thin_fraction * static_cast<double>(missed)));
-    flip_discs(pred, truth, traversable, missed - thinned, model.miss_radius, 1, miss_rng, model.radius_spread,
-               model.shallow_misses > 0.0 ? &depth : nullptr, model.shallow_misses, &depth_rng);
+    const auto pinholes = std::min(missed - thinned, static_cast<std::size_t>(std::lround(
+                                                         model.pinhole_misses * static_cast<double>(missed))));
+    flip_discs(pred, truth, traversable, missed - thinned - pinholes, model.miss_radius, 1, miss_rng, model.radius_spread,
+               model.shallow_misses > 0.0 ? &depth : nullptr, model.shallow_misses, &depth_rng,
+               keep.empty() ? nullptr : &keep, &keep_rng);
+    // Radius 0.4 times U(0.5, 1.5) is below one cell: the centre alone.
+    flip_discs(pred, truth, traversable, pinholes, 0.4, 1, pinhole_rng, 0.0);
     thin_edges(pred, truth, thinned, thin_rng);
     if (!traversable.empty()) {
       const double tp = positives - static_cast<double>(missed);
       const std::size_t fp = false_positives_for(iou, tp, static_cast<double>(missed), static_cast<double>(background.size()));
-      flip_discs(pred, truth, background, fp, model.false_radius, 0, false_rng, model.radius_spread);
+      const auto beside = static_cast<std::size_t>(std::lround(model.fringe_positives * static_cast<double>(fp)));
+      // Beside the roads first; what the fringe cannot hold goes anywhere.
+      const double spread = model.false_radius_spread < 0.0 ? model.radius_spread : model.false_radius_spread;
+      const std::size_t placed = flip_discs(pred, truth, fringe, beside, model.false_radius, 0, fringe_rng, spread);
+      flip_discs(pred, truth, background, fp - placed, model.false_radius, 0, false_rng, spread);
     }
     out = soften(pred, w, h, model, noise, depth);
     if (pass == model.calibration_passes || traversable.empty()) break;

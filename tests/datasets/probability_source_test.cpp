@@ -193,11 +193,96 @@ TEST(SimulatedSource, RadiusSpreadMakesMostBlobsSmallAndSomeLarge) {
   EXPECT_GT(ratio(s), 3.0);
 }
 
+// A through road across the map with short dead-end spurs off it: misses that avoid the through
+// roads fall on the spurs, and the through road stays in one piece more often.
+TEST(SimulatedSource, CentralRoadsKeepsTheThroughRoadAndMissesTheSpurs) {
+  urabench::core::BinaryGrid truth(300, 300, 0);
+  for (int x = 0; x < 300; ++x) truth[{x, 150}] = truth[{x, 151}] = 1;  // the through road, 2 cells wide
+  for (int x = 10; x < 300; x += 20) {
+    for (int y = 110; y < 150; ++y) truth[{x, y}] = truth[{x + 1, y}] = 1;  // a 40-cell spur above it
+  }
+  std::size_t trunk = 0, road = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) road += truth.at(i), trunk += truth.at(i) && truth.cell(i).y >= 150;
+  const auto trunk_share_of_misses = [&](const urabench::core::ProbabilityGrid& p) {
+    std::size_t missed = 0, on_trunk = 0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (truth.at(i) && p.at(i) < 0.5f) ++missed, on_trunk += truth.cell(i).y >= 150;
+    }
+    return static_cast<double>(on_trunk) / static_cast<double>(std::max<std::size_t>(1, missed));
+  };
+  const auto trunk_connected = [&](const urabench::core::ProbabilityGrid& p) {
+    cv::Mat bin(p.height(), p.width(), CV_8U), labels;
+    for (int y = 0; y < p.height(); ++y) {
+      for (int x = 0; x < p.width(); ++x) bin.at<std::uint8_t>(y, x) = p[{x, y}] >= 0.5f ? 255 : 0;
+    }
+    cv::connectedComponents(bin, labels, 8);
+    const int a = labels.at<int>(150, 0), b = labels.at<int>(150, 299);
+    return a != 0 && a == b;
+  };
+  ds::PerceptionErrorModel anywhere, central;
+  anywhere.recall = central.recall = 0.8;
+  anywhere.iou = central.iou = 0.8;
+  anywhere.miss_radius = central.miss_radius = 2.0;
+  anywhere.noise = central.noise = 0;
+  central.central_roads = 20;
+  double share_anywhere = 0, share_central = 0;
+  int connected_anywhere = 0, connected_central = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const auto pa = ds::simulate_perception(truth, anywhere, seed), pc = ds::simulate_perception(truth, central, seed);
+    share_anywhere += trunk_share_of_misses(pa) / 10;
+    share_central += trunk_share_of_misses(pc) / 10;
+    connected_anywhere += trunk_connected(pa);
+    connected_central += trunk_connected(pc);
+    EXPECT_NEAR(ds::score_prediction(pc, truth).recall, central.recall, 0.05);  // the targets still hold
+  }
+  // Misses anywhere land on the trunk in proportion to its share of the road cells.
+  EXPECT_NEAR(share_anywhere, static_cast<double>(trunk) / static_cast<double>(road), 0.15);
+  EXPECT_LT(share_central, share_anywhere / 3);
+  EXPECT_GT(connected_central, connected_anywhere);
+  EXPECT_GE(connected_central, 8);
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"central_roads", -1}}); }),
+              HasSubstr("central_roads"));
+}
+
+// False positives beside the roads: every blob touches or nearly touches a road.
+TEST(SimulatedSource, FringePositivesLieBesideTheRoads) {
+  const auto truth = ds::load_ground_truth(ds::list_synthetic(1).front(), 400, 400);
+  cv::Mat outside(truth.height(), truth.width(), CV_8U), distance;
+  for (int y = 0; y < truth.height(); ++y) {
+    for (int x = 0; x < truth.width(); ++x) outside.at<std::uint8_t>(y, x) = truth[{x, y}] ? 0 : 255;
+  }
+  cv::distanceTransform(outside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const auto far_share = [&](const urabench::core::ProbabilityGrid& p) {
+    std::size_t fp = 0, far = 0;
+    for (int y = 0; y < p.height(); ++y) {
+      for (int x = 0; x < p.width(); ++x) {
+        if (p[{x, y}] < 0.5f || truth[{x, y}]) continue;
+        ++fp;
+        far += distance.at<float>(y, x) > 3.0f;  // a disc of radius <= 1.5 centred beside a road
+      }
+    }
+    return static_cast<double>(far) / static_cast<double>(std::max<std::size_t>(1, fp));
+  };
+  ds::PerceptionErrorModel anywhere, beside;
+  anywhere.noise = beside.noise = 0;
+  anywhere.false_radius = beside.false_radius = 1.0;
+  anywhere.recall = beside.recall = 0.7;
+  anywhere.iou = beside.iou = 0.75;
+  beside.fringe_positives = 1.0;
+  const auto pa = ds::simulate_perception(truth, anywhere, 3), pb = ds::simulate_perception(truth, beside, 3);
+  EXPECT_GT(far_share(pa), 0.5);
+  EXPECT_EQ(far_share(pb), 0.0);
+  const auto sb = ds::score_prediction(pb, truth);
+  EXPECT_NEAR(sb.recall, beside.recall, 0.05);
+  EXPECT_NEAR(sb.mean_iou, beside.iou, 0.05);
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"fringe_positives", 2}}); }),
+              HasSubstr("fringe_positives"));
+}
+
 TEST(SimulatedSource, PresetsStartTheOverrides) {
   const auto paper = ds::make_probability_source({{"type", "simulated"}, {"preset", "paper"}})->parameters();
   EXPECT_EQ(paper, ds::to_json(ds::PerceptionErrorModel{}));
   const auto cpu = ds::make_probability_source({{"type", "simulated"}, {"preset", "cpu-ensemble"}})->parameters();
-  EXPECT_EQ(cpu, ds::make_probability_source({{"type", "simulated"}})->parameters());  // the default
   EXPECT_EQ(cpu, ds::to_json(ds::cpu_ensemble_perception()));
   EXPECT_NE(cpu, paper);
   EXPECT_GT(ds::cpu_ensemble_perception().recall_spread, 0.0);
@@ -205,8 +290,50 @@ TEST(SimulatedSource, PresetsStartTheOverrides) {
       ds::make_probability_source({{"type", "simulated"}, {"preset", "cpu-ensemble"}, {"recall", 0.9}})->parameters();
   EXPECT_EQ(tuned["recall"], 0.9);
   EXPECT_EQ(tuned["miss_radius"], cpu["miss_radius"]);
+  const auto third = ds::make_probability_source({{"type", "simulated"}, {"preset", "cpu-ensemble-3"}})->parameters();
+  EXPECT_EQ(third, ds::to_json(ds::cpu_ensemble_3_perception()));
+  EXPECT_EQ(third, ds::make_probability_source({{"type", "simulated"}})->parameters());  // the default
+  EXPECT_NE(third, cpu);
+  EXPECT_GT(third["central_roads"], 0.0);  // the options it adds are written only when used
+  EXPECT_FALSE(cpu.contains("central_roads"));
   EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"preset", "gpu"}}); }),
               HasSubstr("unknown preset \"gpu\""));
+}
+
+// Misses taken one cell at a time dash a 2-cell road's centre line without cutting it.
+TEST(SimulatedSource, PinholeMissesDashTheRoadWithoutCuttingIt) {
+  urabench::core::BinaryGrid truth(200, 60, 0);
+  for (int x = 0; x < 200; ++x) truth[{x, 30}] = truth[{x, 31}] = 1;
+  const auto connected = [&](const urabench::core::ProbabilityGrid& p) {
+    cv::Mat bin(p.height(), p.width(), CV_8U), labels;
+    for (int y = 0; y < p.height(); ++y) {
+      for (int x = 0; x < p.width(); ++x) bin.at<std::uint8_t>(y, x) = p[{x, y}] >= 0.5f ? 255 : 0;
+    }
+    cv::connectedComponents(bin, labels, 8);
+    const int a = std::max(labels.at<int>(30, 0), labels.at<int>(31, 0));
+    const int b = std::max(labels.at<int>(30, 199), labels.at<int>(31, 199));
+    return a != 0 && a == b;
+  };
+  ds::PerceptionErrorModel discs, pinholes;
+  discs.recall = pinholes.recall = 0.97;
+  discs.iou = pinholes.iou = 0.95;
+  discs.miss_radius = pinholes.miss_radius = 2.0;
+  discs.noise = pinholes.noise = 0;
+  discs.boundary_blur = pinholes.boundary_blur = 1;
+  pinholes.pinhole_misses = 1.0;
+  int cut_by_discs = 0, cut_by_pinholes = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto pd = ds::simulate_perception(truth, discs, seed), pp = ds::simulate_perception(truth, pinholes, seed);
+    cut_by_discs += !connected(pd);
+    cut_by_pinholes += !connected(pp);
+    EXPECT_NEAR(ds::score_prediction(pp, truth).recall, pinholes.recall, 0.02);
+  }
+  EXPECT_EQ(cut_by_discs, 5);  // 12 missed cells in discs of radius ~2 cut a 2-cell road
+  EXPECT_LE(cut_by_pinholes, 1);  // single cells cut it only where two fall in one column (~0.2 a map)
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"pinhole_misses", 1.5}}); }),
+              HasSubstr("pinhole_misses"));
+  EXPECT_THAT(error_of([] { ds::make_probability_source({{"type", "simulated"}, {"false_radius_spread", -2}}); }),
+              HasSubstr("false_radius_spread"));
 }
 
 TEST(FilesSource, NpyAndPngMapsRoundTrip) {
