@@ -25,7 +25,7 @@ fi
 "$cli" maps "$run" --out "$work/calibrated" --source '{"type": "simulated", "preset": "cpu-ensemble"}' >/dev/null
 "$cli" maps "$run" --out "$work/third" --source '{"type": "simulated", "preset": "cpu-ensemble-3"}' >/dev/null
 key='"mrd/test"'
-stats=(recall iou_traversable mean_iou connected_at_05 connected_at_03 solvable_at_05 solvable_at_03 gaps_per_1000_cells gap_median gap_mean gap_p90
+stats=(recall iou_traversable mean_iou connected_at_05 connected_at_03 solvable_at_05 solvable_at_03 route_miss_rate road_miss_rate gaps_per_1000_cells gap_median gap_mean gap_p90
        false_positives_per_100k false_positive_median false_positive_mean false_positive_p90
        mean_probability_traversable mean_probability_blocked)
 echo "| statistic (MRD test, $(jq -r ".$key.images" "$work/model/map_structure.json") images, $(jq -r ".$key.problems" "$work/model/map_structure.json") problems) | ensemble maps | simulated, preset paper | off by | simulated, preset cpu-ensemble | off by | simulated, preset cpu-ensemble-3 | off by |"

@@ -51,6 +51,28 @@ std::size_t count_connected(const cv::Mat& labels, const std::vector<std::pair<c
   return n;
 }
 
+// Steps from `from` to every cell through the non-zero cells of `mask` (8-connected; `from` and the
+// cells in `also` counted passable); -1 where unreachable.
+std::vector<int> steps_from(const core::BinaryGrid& mask, core::Cell from, core::Cell also) {
+  std::vector<int> steps(mask.size(), -1);
+  std::vector<std::size_t> queue{mask.index(from)};
+  steps[queue.front()] = 0;
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const core::Cell c = mask.cell(queue[q]);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const core::Cell n{c.x + dx, c.y + dy};
+        if ((dx == 0 && dy == 0) || !mask.contains(n) || (!mask[n] && !(n == also))) continue;
+        const std::size_t i = mask.index(n);
+        if (steps[i] >= 0) continue;
+        steps[i] = steps[queue[q]] + 1;
+        queue.push_back(i);
+      }
+    }
+  }
+  return steps;
+}
+
 // Nearest-rank quantile of a sorted sample; 0 when it is empty.
 double quantile(const std::vector<int>& sorted, double q) {
   if (sorted.empty()) return 0.0;
@@ -117,6 +139,22 @@ MapStructure measure_map_structure(const core::ProbabilityGrid& probability, con
   s.solvable_at_05 = count_connected(labels_05, problems, &probability, 0.5f);
   s.solvable_at_03 = count_connected(labels_03, problems, &probability, 0.3f);
 
+  for (const auto& [start, goal] : problems) {
+    const std::vector<int> from_start = steps_from(truth, start, goal), from_goal = steps_from(truth, goal, start);
+    const int length = from_start[truth.index(goal)];
+    if (length < 0) continue;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (from_start[i] < 0 || from_goal[i] < 0 || from_start[i] + from_goal[i] != length) continue;
+      ++s.route_cells;
+      s.route_missed += probability.at(i) < 0.5f;
+    }
+  }
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!truth.at(i)) continue;
+    ++s.road_cells;
+    s.road_missed += probability.at(i) < 0.5f;
+  }
+
   const core::BinaryGrid centre = thin_to_centre_lines(truth);
   cv::Mat gaps = cv::Mat::zeros(truth.height(), truth.width(), CV_8U);
   cv::Mat false_positive = cv::Mat::zeros(truth.height(), truth.width(), CV_8U);
@@ -142,6 +180,7 @@ MapStructureSummary summarise(const std::vector<MapStructure>& images) {
   MapStructureSummary out;
   out.images = images.size();
   std::size_t connected05 = 0, connected03 = 0, solvable05 = 0, solvable03 = 0, centre = 0, background = 0;
+  std::size_t route = 0, route_missed = 0, road = 0, road_missed = 0;
   std::vector<int> gaps, blobs;
   for (const MapStructure& s : images) {
     out.problems += s.problems;
@@ -150,6 +189,7 @@ MapStructureSummary summarise(const std::vector<MapStructure>& images) {
     solvable05 += s.solvable_at_05;
     solvable03 += s.solvable_at_03;
     centre += s.centre_line_cells;
+    route += s.route_cells, route_missed += s.route_missed, road += s.road_cells, road_missed += s.road_missed;
     background += s.background_cells;
     gaps.insert(gaps.end(), s.gap_lengths.begin(), s.gap_lengths.end());
     blobs.insert(blobs.end(), s.false_positive_sizes.begin(), s.false_positive_sizes.end());
@@ -163,6 +203,8 @@ MapStructureSummary summarise(const std::vector<MapStructure>& images) {
   out.connected_at_03 = per(connected03, out.problems, 1.0);
   out.solvable_at_05 = per(solvable05, out.problems, 1.0);
   out.solvable_at_03 = per(solvable03, out.problems, 1.0);
+  out.route_miss_rate = per(route_missed, route, 1.0);
+  out.road_miss_rate = per(road_missed, road, 1.0);
   out.gaps_per_1000_cells = per(gaps.size(), centre, 1000.0);
   out.gap_median = quantile(gaps, 0.5), out.gap_mean = mean(gaps), out.gap_p90 = quantile(gaps, 0.9);
   out.false_positives_per_100k = per(blobs.size(), background, 1e5);
@@ -178,6 +220,8 @@ nlohmann::json to_json(const MapStructureSummary& s) {
           {"connected_at_03", s.connected_at_03},
           {"solvable_at_05", s.solvable_at_05},
           {"solvable_at_03", s.solvable_at_03},
+          {"route_miss_rate", s.route_miss_rate},
+          {"road_miss_rate", s.road_miss_rate},
           {"gaps_per_1000_cells", s.gaps_per_1000_cells},
           {"gap_median", s.gap_median},
           {"gap_mean", s.gap_mean},

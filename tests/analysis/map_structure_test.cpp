@@ -124,3 +124,28 @@ TEST(MapStructure, MismatchedSizesAndOutsideProblemsAreInputErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// A 1-cell road along row 20 with a 20-cell spur up from (30, 19); the map misses the whole spur
+// and the route cell (10, 20). The problem's shortest routes (in 8-connected steps) are the 56
+// road cells from x = 2 to 57 and, as a step of the same count past the junction, (30, 19).
+TEST(MapStructure, RouteMissesCountTheCellsOnTheProblemsShortestRoutes) {
+  const BinaryGrid straight = road(1);
+  BinaryGrid truth = straight;
+  for (int y = 0; y < 20; ++y) truth[{30, y}] = 1;
+  ProbabilityGrid p = prediction_of(straight, 0.9f, 0.1f);  // the spur is missed
+  p[{10, 20}] = 0.2f;
+  const std::vector<std::pair<Cell, Cell>> problems = {{{2, 20}, {57, 20}}, {{2, 20}, {2, 5}}};  // the second: no route
+  const MapStructure s = measure_map_structure(p, truth, problems);
+  EXPECT_EQ(s.route_cells, 57u);
+  EXPECT_EQ(s.route_missed, 2u);  // (10, 20) and (30, 19)
+  EXPECT_EQ(s.road_cells, 80u);
+  EXPECT_EQ(s.road_missed, 21u);
+  const auto summary = summarise({s, s});
+  EXPECT_DOUBLE_EQ(summary.route_miss_rate, 2.0 / 57.0);
+  EXPECT_DOUBLE_EQ(summary.road_miss_rate, 21.0 / 80.0);
+  EXPECT_EQ(urabench::analysis::to_json(summary).at("route_miss_rate").get<double>(), 2.0 / 57.0);
+}
+
+}  // namespace

@@ -24,6 +24,12 @@ struct MapStructure {
   // cutting (threshold 0.5) and A** (0.3) solve, since both refuse a blocked start or goal. On a
   // network's maps the endpoints are rarely blocked; on simulated maps often (issue 21).
   std::size_t solvable_at_05 = 0, solvable_at_03 = 0;
+  // The problems' routes: for each problem, the cells on a shortest 8-connected path (in steps)
+  // through the ground truth from start to goal (start and goal counted passable; none where they
+  // are not joined), and how many of them have M < 0.5; beside them every ground-truth cell and
+  // its misses. A network misses the routes of the authors' problems far less often than the rest
+  // of the roads (issue 21); a map that misses both alike cuts more of the problems.
+  std::size_t route_cells = 0, route_missed = 0, road_cells = 0, road_missed = 0;
   // The ground truth's centre lines (its one-cell-wide skeleton, Zhang-Suen thinning) and, along
   // them, the gaps: 8-connected runs of centre-line cells with M < 0.5, as lengths in cells.
   std::size_t centre_line_cells = 0;
@@ -46,6 +52,7 @@ struct MapStructureSummary {
   std::size_t images = 0, problems = 0;
   double connected_at_05 = 0, connected_at_03 = 0;  // fractions of the problems
   double solvable_at_05 = 0, solvable_at_03 = 0;    // fractions of the problems
+  double route_miss_rate = 0, road_miss_rate = 0;   // shares of the route and of all road cells at M < 0.5
   double gaps_per_1000_cells = 0;                   // gaps per 1000 centre-line cells
   double gap_median = 0, gap_mean = 0, gap_p90 = 0;  // cells
   double false_positives_per_100k = 0;              // blobs per 100 000 background cells

@@ -79,8 +79,8 @@ PerceptionErrorModel cpu_ensemble_perception();
 
 // The preset "cpu-ensemble-3": the same for the third CPU recipe's ensemble (test IoU 0.55;
 // results/mrd-model-third-recipe), whose maps are far better connected: misses that avoid the
-// through roads and come partly one cell at a time, false positives mostly beside the roads. 15 of
-// 17 statistics within 10 %, and A* solves 61.2 % of the problems on these maps against 58.3 % on
+// through roads and come partly one cell at a time, false positives mostly beside the roads. 17 of
+// 19 statistics within 10 %, and A* solves 61.2 % of the problems on these maps against 58.3 % on
 // the ensemble's (results/simulated-calibration.md).
 PerceptionErrorModel cpu_ensemble_3_perception();
 
