@@ -49,9 +49,9 @@ for i in "${!members[@]}"; do
     --profile cpu --out "$out/$arch" --threads "$threads" --device cpu "${epochs[@]}" "${resume[@]}"
 done
 
-stage "predicting the MRD test split with both members and their max ensemble (test-time flips)"
+stage "predicting the MRD test split with both members and their max ensemble (test-time flips and transposes)"
 "$cli" segment predict --model "$out/unet/model.pt" --model "$out/deeplabv3plus/model.pt" \
-  --images "$data/mrd/png/test" --out "$out/pred" --device cpu --flips
+  --images "$data/mrd/png/test" --out "$out/pred" --device cpu --flips --transposes
 stage "scoring (Table I)"
 "$cli" segment eval --pred "$out/pred" --dataset mrd --split test --data "$data" --out "$out/eval"
 

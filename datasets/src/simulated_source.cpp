@@ -45,11 +45,11 @@ bool for_disc(const core::BinaryGrid& g, core::Cell c, double r, Visit&& visit) 
 // moved (fewer where the centres run out).
 // When `depth` is given, each disc's cells get one factor drawn from U(1 - shallow, 1) by
 // `depth_rng` (a stream of its own, so the discs are the same with or without it).
-std::size_t flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth, const std::vector<std::size_t>& centres,
-                std::size_t target, double radius, std::uint8_t from_truth, SplitMix64& rng,
-                double radius_spread, std::vector<float>* depth = nullptr, double shallow = 0.0,
-                SplitMix64* depth_rng = nullptr, const std::vector<float>* keep = nullptr,
-                SplitMix64* keep_rng = nullptr) {
+std::size_t flip_discs(std::vector<std::uint8_t>& pred, const core::BinaryGrid& truth,
+                       const std::vector<std::size_t>& centres, std::size_t target, double radius,
+                       std::uint8_t from_truth, SplitMix64& rng, double radius_spread,
+                       std::vector<float>* depth = nullptr, double shallow = 0.0, SplitMix64* depth_rng = nullptr,
+                       const std::vector<float>* keep = nullptr, SplitMix64* keep_rng = nullptr) {
   if (centres.empty()) return 0;
   const std::uint8_t correct = from_truth;  // a cell still predicted as its true class
   std::size_t flipped = 0;
@@ -284,7 +284,8 @@ PerceptionErrorModel cpu_ensemble_3_perception() {
 PerceptionErrorModel perception_model_from_json(const nlohmann::json& config) {
   const std::string what = "probability source 'simulated'";
   detail::require_known_keys(config, {"preset", "recall", "recall_spread", "iou", "thin_fraction", "miss_radius", "false_radius", "shallow_misses", "radius_spread", "boundary_blur", "confidence", "positive_confidence",
-                                      "noise", "noise_scale", "calibration_passes", "central_roads", "fringe_positives", "false_radius_spread", "pinhole_misses"},
+                                      "noise", "noise_scale", "calibration_passes", "central_roads", "fringe_positives",
+                                      "false_radius_spread", "pinhole_misses"},
                              what);
   PerceptionErrorModel m = cpu_ensemble_3_perception();
   if (config.contains("preset")) {
@@ -376,7 +377,8 @@ core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const P
     SplitMix64 use_rng(detail::mix_seed(seed, 7));
     keep = miss_keep_probability(truth, traversable, model.central_roads, use_rng);
   }
-  const std::vector<std::size_t> fringe = model.fringe_positives > 0.0 ? road_fringe(truth) : std::vector<std::size_t>{};
+  const std::vector<std::size_t> fringe =
+      model.fringe_positives > 0.0 ? road_fringe(truth) : std::vector<std::size_t>{};
   double recall = target_recall, iou = model.iou;
   core::ProbabilityGrid out;
   for (int pass = 0; pass <= model.calibration_passes; ++pass) {
@@ -392,8 +394,8 @@ core::ProbabilityGrid simulate_perception(const core::BinaryGrid& truth, const P
     const auto thinned = static_cast<std::size_t>(std::lround(model.thin_fraction * static_cast<double>(missed)));
     const auto pinholes = std::min(missed - thinned, static_cast<std::size_t>(std::lround(
                                                          model.pinhole_misses * static_cast<double>(missed))));
-    flip_discs(pred, truth, traversable, missed - thinned - pinholes, model.miss_radius, 1, miss_rng, model.radius_spread,
-               model.shallow_misses > 0.0 ? &depth : nullptr, model.shallow_misses, &depth_rng,
+    flip_discs(pred, truth, traversable, missed - thinned - pinholes, model.miss_radius, 1, miss_rng,
+               model.radius_spread, model.shallow_misses > 0.0 ? &depth : nullptr, model.shallow_misses, &depth_rng,
                keep.empty() ? nullptr : &keep, &keep_rng);
     // Radius 0.4 times U(0.5, 1.5) is below one cell: the centre alone.
     flip_discs(pred, truth, traversable, pinholes, 0.4, 1, pinhole_rng, 0.0);

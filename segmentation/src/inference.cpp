@@ -62,20 +62,26 @@ cv::Mat to_mat(const torch::Tensor& probability_hw) {
   return m;
 }
 
-// P(traversable) of a batch, (N, H, W); with `flips`, the mean over the four mirror images.
-torch::Tensor batch_probability(SegmentationNetwork& net, const torch::Tensor& batch, bool flips) {
-  torch::Tensor sum = traversable_probability(net, batch);
-  if (!flips) return sum;
+// P(traversable) of a batch, (N, H, W); with `flips`, the mean over the four mirror images, and
+// with `transposes` as well over the four of the transposed batch.
+torch::Tensor batch_probability(SegmentationNetwork& net, const torch::Tensor& batch, bool flips,
+                                bool transposes = false) {
+  if (!flips) return traversable_probability(net, batch);
   // Counted from the end, W is -1 and H is -2 in both the (N, 3, H, W) input and the (N, H, W) output.
-  for (const std::vector<int64_t>& dims : {std::vector<int64_t>{-1}, {-2}, {-2, -1}}) {
-    sum += traversable_probability(net, batch.flip(dims)).flip(dims);
-  }
-  return sum / 4.0;
+  const auto mirrored_mean = [&](const torch::Tensor& input) {
+    torch::Tensor sum = traversable_probability(net, input);
+    for (const std::vector<int64_t>& dims : {std::vector<int64_t>{-1}, {-2}, {-2, -1}}) {
+      sum += traversable_probability(net, input.flip(dims)).flip(dims);
+    }
+    return sum / 4.0;
+  };
+  if (!transposes) return mirrored_mean(batch);
+  return (mirrored_mean(batch) + mirrored_mean(batch.transpose(-2, -1).contiguous()).transpose(-2, -1)) / 2.0;
 }
 
-cv::Mat predict_padded(SegmentationModel::Impl& impl, const cv::Mat& rgb, bool flips) {
+cv::Mat predict_padded(SegmentationModel::Impl& impl, const cv::Mat& rgb, bool flips, bool transposes) {
   const cv::Mat padded = pad_to(rgb, round_up(rgb.cols, kEncoderStride), round_up(rgb.rows, kEncoderStride));
-  const torch::Tensor p = batch_probability(*impl.net, to_input_batch({padded}, impl.device), flips);
+  const torch::Tensor p = batch_probability(*impl.net, to_input_batch({padded}, impl.device), flips, transposes);
   return to_mat(p[0])(cv::Rect(0, 0, rgb.cols, rgb.rows)).clone();
 }
 
@@ -100,7 +106,8 @@ cv::Mat predict_tiles(SegmentationModel::Impl& impl, const cv::Mat& rgb, const T
     const std::size_t last = std::min(rects.size(), first + batch);
     std::vector<cv::Mat> crops;
     for (std::size_t i = first; i < last; ++i) crops.push_back(image(rects[i]));
-    const torch::Tensor p = batch_probability(*impl.net, to_input_batch(crops, impl.device), tiling.flips);
+    const torch::Tensor p =
+        batch_probability(*impl.net, to_input_batch(crops, impl.device), tiling.flips, tiling.transposes);
     for (std::size_t i = first; i < last; ++i) {
       const cv::Mat tile_p = to_mat(p[static_cast<int64_t>(i - first)]);
       sum(rects[i]) += tile_p.mul(weight);
@@ -149,7 +156,8 @@ core::ProbabilityGrid SegmentationModel::predict(const cv::Mat& rgb, const Tilin
   torch::NoGradGuard no_grad;
   impl_->net->eval();
   const bool whole = !tiling.tile || (work.cols <= c.input_size && work.rows <= c.input_size);
-  cv::Mat p = whole ? detail::predict_padded(*impl_, work, tiling.flips) : detail::predict_tiles(*impl_, work, tiling);
+  cv::Mat p = whole ? detail::predict_padded(*impl_, work, tiling.flips, tiling.transposes)
+                    : detail::predict_tiles(*impl_, work, tiling);
   if (p.size() != rgb.size()) cv::resize(p, p, rgb.size(), 0, 0, cv::INTER_LINEAR);
   core::ProbabilityGrid grid(rgb.cols, rgb.rows);
   for (int y = 0; y < p.rows; ++y) {

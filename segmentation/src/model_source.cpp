@@ -24,9 +24,9 @@ class ModelSource final : public datasets::ProbabilitySource {
     const std::string what = "probability source 'model'";
     for (const auto& [key, value] : config.items()) {
       if (key != "type" && key != "models" && key != "cache" && key != "device" && key != "tile" && key != "overlap" &&
-          key != "flips") {
+          key != "flips" && key != "transposes") {
         throw core::InputError(
-            fmt::format("{}: unknown key '{}' (known: models, cache, device, tile, overlap, flips)", what, key));
+            fmt::format("{}: unknown key '{}' (known: models, cache, device, tile, overlap, flips, transposes)", what, key));
       }
     }
     if (!config.contains("models") || !config.at("models").is_array() || config.at("models").empty()) {
@@ -54,6 +54,11 @@ class ModelSource final : public datasets::ProbabilitySource {
     if (config.contains("flips")) {
       if (!config.at("flips").is_boolean()) throw core::InputError(what + ": 'flips' must be true or false");
       tiling_.flips = config.at("flips").get<bool>();
+    }
+    if (config.contains("transposes")) {  // with the flips: all eight symmetries of the square
+      if (!config.at("transposes").is_boolean()) throw core::InputError(what + ": 'transposes' must be true or false");
+      tiling_.transposes = config.at("transposes").get<bool>();
+      tiling_.flips = tiling_.flips || tiling_.transposes;
     }
     // -1: a quarter of the tile; inference clamps it to half the tile.
     if (config.contains("overlap")) {

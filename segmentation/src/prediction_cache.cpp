@@ -29,8 +29,9 @@ std::string file_hash(const std::filesystem::path& file) {
 }
 
 std::string tiling_key(const TilingOptions& t) {
-  // Without flips the key is what it was before flips existed, so older caches still hit.
-  return fmt::format("tile={},overlap={}{}", t.tile, t.overlap, t.flips ? ",flips" : "");
+  // Without flips (or transposes) the key is what it was before they existed, so older caches still hit.
+  return fmt::format("tile={},overlap={}{}{}", t.tile, t.overlap, t.flips ? ",flips" : "",
+                     t.flips && t.transposes ? ",transposes" : "");
 }
 
 std::string PredictionCache::key(const std::string& model_hash, const std::string& image_hash,

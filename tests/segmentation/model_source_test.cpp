@@ -75,7 +75,23 @@ TEST(ModelSource, IsTheResampledEnsembleMaxAndUsesTheCache) {
     ASSERT_NEAR(flipped.probability.at(i), flipped_expected.at(i), 1e-5);
   }
   EXPECT_NE(flipped.probability, maps.probability);
+  // transposes = true (flips implied): all eight symmetries, again kept apart in the cache.
+  const auto symmetric = datasets::make_probability_source(
+      {{"type", "model"}, {"models", files}, {"cache", (dir / "cache").string()}, {"device", "cpu"}, {"transposes", true}})
+                             ->load(record, 48, 48, 0);
+  segmentation::TilingOptions eight;
+  eight.flips = eight.transposes = true;
+  core::ProbabilityGrid eight_fused = ensemble.member(0).predict(rgb, eight);
+  const core::ProbabilityGrid eight_second = ensemble.member(1).predict(rgb, eight);
+  for (std::size_t i = 0; i < eight_fused.size(); ++i) eight_fused.at(i) = std::max(eight_fused.at(i), eight_second.at(i));
+  const auto eight_expected = core::resample_probability(eight_fused, 48, 48);
+  for (std::size_t i = 0; i < eight_expected.size(); ++i) {
+    ASSERT_NEAR(symmetric.probability.at(i), eight_expected.at(i), 1e-5);
+  }
+  EXPECT_NE(symmetric.probability, flipped.probability);
   EXPECT_THROW(datasets::make_probability_source({{"type", "model"}, {"models", files}, {"flips", 1}}), core::InputError);
+  EXPECT_THROW(datasets::make_probability_source({{"type", "model"}, {"models", files}, {"transposes", "yes"}}),
+               core::InputError);
 
   EXPECT_THROW(datasets::make_probability_source({{"type", "model"}}), core::InputError);
   EXPECT_THROW(datasets::make_probability_source({{"type", "model"}, {"models", {(dir / "missing.pt").string()}}}),

@@ -139,6 +139,31 @@ TEST_F(Overfitted, TestTimeFlipsAverageThePredictionsOfTheFourMirrorImages) {
   EXPECT_NE(tiling_key(flipped), tiling_key(plain));
 }
 
+TEST_F(Overfitted, TestTimeTransposesAverageAllEightSymmetriesOfTheSquare) {
+  // The oracle: the flips' mean of the image and of its transpose (cv::transpose), the second
+  // transposed back. A transpose not undone, or undone on the wrong axes, breaks the equality.
+  const cv::Mat rgb = urabench::test::synthetic_scene(64, 64, 6).rgb;
+  TilingOptions flipped, all;
+  flipped.tile = all.tile = false;
+  flipped.flips = all.flips = true;
+  all.transposes = true;
+  cv::Mat transposed;
+  cv::transpose(rgb, transposed);
+  const ProbabilityGrid direct = model_->predict(rgb, flipped), across = model_->predict(transposed, flipped);
+  const ProbabilityGrid with_all = model_->predict(rgb, all);
+  double worst = 0, differs_from_flips = 0;
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const double expected = (direct[{x, y}] + across[{y, x}]) / 2.0;
+      worst = std::max(worst, std::abs(with_all[{x, y}] - expected));
+      differs_from_flips = std::max(differs_from_flips, static_cast<double>(std::abs(with_all[{x, y}] - direct[{x, y}])));
+    }
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(differs_from_flips, 1e-4);  // the transposes did something
+  EXPECT_NE(tiling_key(all), tiling_key(flipped));
+}
+
 TEST_F(Overfitted, EnsembleIsThePerPixelMaxOfItsMembers) {
   // The trained member is sure (near 0 or 1), the random ones are not, so each wins somewhere.
   const cv::Mat rgb = urabench::test::synthetic_scene(64, 64, 9).rgb;

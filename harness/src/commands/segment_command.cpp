@@ -42,7 +42,7 @@ struct TrainOptions {
 struct PredictOptions {
   std::vector<std::string> models;
   std::string images, out, cache, device = "auto";
-  bool no_cache = false, no_tile = false, flips = false;
+  bool no_cache = false, no_tile = false, flips = false, transposes = false;
   int overlap = -1;
 };
 
@@ -157,7 +157,8 @@ void run_predict(const PredictOptions& o) {
   if (!o.no_cache) job.cache_dir = o.cache.empty() ? fs::path(o.out) / "cache" : fs::path(o.cache);
   job.tiling.tile = !o.no_tile;
   job.tiling.overlap = o.overlap;
-  job.tiling.flips = o.flips;
+  job.tiling.flips = o.flips || o.transposes;
+  job.tiling.transposes = o.transposes;
   job.device = o.device;
   double total = 0;
   int computed = 0;
@@ -274,6 +275,9 @@ void add_segment_command(CLI::App& app, int& exit_code) {
   predict->add_flag("--no-tile", p->no_tile, "one pass over the whole image instead of tiles");
   predict->add_option("--overlap", p->overlap, "tile overlap in px (default input size / 4)");
   predict->add_flag("--flips", p->flips, "test-time flips: average the image and its three mirror images (4x the time)");
+  predict->add_flag("--transposes", p->transposes,
+                    "with the flips, the four mirror images of the transposed image too: all 8 symmetries "
+                    "of the square (8x the time)");
   predict->add_option("--device", p->device, "auto, cpu, cuda or cuda:N")->capture_default_str();
   predict->callback([p, &exit_code] {
     run_predict(*p);

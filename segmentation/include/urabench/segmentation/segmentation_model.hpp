@@ -24,6 +24,10 @@ struct TilingOptions {
   // Test-time flips: the probability is the mean over the input as it is, mirrored left-right,
   // mirrored top-bottom and both (each prediction mirrored back), at four times the cost.
   bool flips = false;
+  // With flips: also the four mirror images of the transposed input (rows for columns), so the
+  // mean runs over all eight symmetries of the square, at eight times the cost. Training rotates by
+  // right angles, so the networks have seen every one of them.
+  bool transposes = false;
 };
 
 class SegmentationModel {
