@@ -193,6 +193,23 @@ TEST(SimulatedSource, RadiusSpreadMakesMostBlobsSmallAndSomeLarge) {
   EXPECT_GT(ratio(s), 3.0);
 }
 
+// Whether some cell of `from` and some cell of `to` lie in one 8-connected component of M >= 0.5.
+bool joined_at_05(const urabench::core::ProbabilityGrid& p, const std::vector<urabench::core::Cell>& from,
+                  const std::vector<urabench::core::Cell>& to) {
+  cv::Mat bin(p.height(), p.width(), CV_8U), labels;
+  for (int y = 0; y < p.height(); ++y) {
+    for (int x = 0; x < p.width(); ++x) bin.at<std::uint8_t>(y, x) = p[{x, y}] >= 0.5f ? 255 : 0;
+  }
+  cv::connectedComponents(bin, labels, 8);
+  for (const auto a : from) {
+    for (const auto b : to) {
+      const int la = labels.at<int>(a.y, a.x);
+      if (la != 0 && la == labels.at<int>(b.y, b.x)) return true;
+    }
+  }
+  return false;
+}
+
 // A through road across the map with short dead-end spurs off it: misses that avoid the through
 // roads fall on the spurs, and the through road stays in one piece more often.
 TEST(SimulatedSource, CentralRoadsKeepsTheThroughRoadAndMissesTheSpurs) {
@@ -211,13 +228,7 @@ TEST(SimulatedSource, CentralRoadsKeepsTheThroughRoadAndMissesTheSpurs) {
     return static_cast<double>(on_trunk) / static_cast<double>(std::max<std::size_t>(1, missed));
   };
   const auto trunk_connected = [&](const urabench::core::ProbabilityGrid& p) {
-    cv::Mat bin(p.height(), p.width(), CV_8U), labels;
-    for (int y = 0; y < p.height(); ++y) {
-      for (int x = 0; x < p.width(); ++x) bin.at<std::uint8_t>(y, x) = p[{x, y}] >= 0.5f ? 255 : 0;
-    }
-    cv::connectedComponents(bin, labels, 8);
-    const int a = labels.at<int>(150, 0), b = labels.at<int>(150, 299);
-    return a != 0 && a == b;
+    return joined_at_05(p, {{0, 150}}, {{299, 150}});
   };
   ds::PerceptionErrorModel anywhere, central;
   anywhere.recall = central.recall = 0.8;
@@ -305,14 +316,7 @@ TEST(SimulatedSource, PinholeMissesDashTheRoadWithoutCuttingIt) {
   urabench::core::BinaryGrid truth(200, 60, 0);
   for (int x = 0; x < 200; ++x) truth[{x, 30}] = truth[{x, 31}] = 1;
   const auto connected = [&](const urabench::core::ProbabilityGrid& p) {
-    cv::Mat bin(p.height(), p.width(), CV_8U), labels;
-    for (int y = 0; y < p.height(); ++y) {
-      for (int x = 0; x < p.width(); ++x) bin.at<std::uint8_t>(y, x) = p[{x, y}] >= 0.5f ? 255 : 0;
-    }
-    cv::connectedComponents(bin, labels, 8);
-    const int a = std::max(labels.at<int>(30, 0), labels.at<int>(31, 0));
-    const int b = std::max(labels.at<int>(30, 199), labels.at<int>(31, 199));
-    return a != 0 && a == b;
+    return joined_at_05(p, {{0, 30}, {0, 31}}, {{199, 30}, {199, 31}});
   };
   ds::PerceptionErrorModel discs, pinholes;
   discs.recall = pinholes.recall = 0.97;

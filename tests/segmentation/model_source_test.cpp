@@ -65,12 +65,16 @@ TEST(ModelSource, IsTheResampledEnsembleMaxAndUsesTheCache) {
   const auto flipped_source = datasets::make_probability_source(
       {{"type", "model"}, {"models", files}, {"cache", (dir / "cache").string()}, {"device", "cpu"}, {"flips", true}});
   const auto flipped = flipped_source->load(record, 48, 48, 0);
+  // The members' max at these test-time options, resampled to the grid as the source does.
+  const auto fused_at = [&](const segmentation::TilingOptions& options) {
+    core::ProbabilityGrid fused = ensemble.member(0).predict(rgb, options);
+    const core::ProbabilityGrid second = ensemble.member(1).predict(rgb, options);
+    for (std::size_t i = 0; i < fused.size(); ++i) fused.at(i) = std::max(fused.at(i), second.at(i));
+    return core::resample_probability(fused, 48, 48);
+  };
   segmentation::TilingOptions flips;
   flips.flips = true;
-  core::ProbabilityGrid flipped_fused = ensemble.member(0).predict(rgb, flips);
-  const core::ProbabilityGrid second = ensemble.member(1).predict(rgb, flips);
-  for (std::size_t i = 0; i < flipped_fused.size(); ++i) flipped_fused.at(i) = std::max(flipped_fused.at(i), second.at(i));
-  const auto flipped_expected = core::resample_probability(flipped_fused, 48, 48);
+  const auto flipped_expected = fused_at(flips);
   for (std::size_t i = 0; i < flipped_expected.size(); ++i) {
     ASSERT_NEAR(flipped.probability.at(i), flipped_expected.at(i), 1e-5);
   }
@@ -81,10 +85,7 @@ TEST(ModelSource, IsTheResampledEnsembleMaxAndUsesTheCache) {
                              ->load(record, 48, 48, 0);
   segmentation::TilingOptions eight;
   eight.flips = eight.transposes = true;
-  core::ProbabilityGrid eight_fused = ensemble.member(0).predict(rgb, eight);
-  const core::ProbabilityGrid eight_second = ensemble.member(1).predict(rgb, eight);
-  for (std::size_t i = 0; i < eight_fused.size(); ++i) eight_fused.at(i) = std::max(eight_fused.at(i), eight_second.at(i));
-  const auto eight_expected = core::resample_probability(eight_fused, 48, 48);
+  const auto eight_expected = fused_at(eight);
   for (std::size_t i = 0; i < eight_expected.size(); ++i) {
     ASSERT_NEAR(symmetric.probability.at(i), eight_expected.at(i), 1e-5);
   }
