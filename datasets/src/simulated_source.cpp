@@ -140,20 +140,13 @@ std::vector<float> miss_keep_probability(const core::BinaryGrid& truth, const st
   return keep;
 }
 
-// The background cells next to (8-connected) a traversable cell.
+// The background cells next to (8-connected) a traversable cell, in index order.
 std::vector<std::size_t> road_fringe(const core::BinaryGrid& truth) {
+  cv::Mat road(truth.height(), truth.width(), CV_8U, const_cast<std::uint8_t*>(truth.values().data())), near;
+  cv::dilate(road != 0, near, cv::Mat::ones(3, 3, CV_8U), cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
   std::vector<std::size_t> fringe;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    if (truth.at(i)) continue;
-    const core::Cell c = truth.cell(i);
-    bool beside = false;
-    for (int dy = -1; dy <= 1 && !beside; ++dy) {
-      for (int dx = -1; dx <= 1 && !beside; ++dx) {
-        const core::Cell n{c.x + dx, c.y + dy};
-        beside = truth.contains(n) && truth[n];
-      }
-    }
-    if (beside) fringe.push_back(i);
+    if (!truth.at(i) && near.data[i]) fringe.push_back(i);
   }
   return fringe;
 }
